@@ -1,0 +1,29 @@
+cmake_minimum_required(VERSION 3.16)
+# VTK 9.1's config (found directly or through PCL) needs language C for its MPI::MPI_C probe.
+project(grabcut3d VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(GRABCUT3D_BUILD_TESTS "Build the unit and application tests" ON)
+option(GRABCUT3D_BUILD_APPS "Build the command-line applications" ON)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(GNUInstallDirs)
+include(grabcut3dDependencies)
+
+add_subdirectory(modules)
+if(GRABCUT3D_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
+if(GRABCUT3D_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+include(grabcut3dPackage)

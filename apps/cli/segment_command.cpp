@@ -1,0 +1,148 @@
+// grabcut3d segment: one mesh, one prompt file, the object's labels (and mesh, and a report).
+
+#include <chrono>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+
+#include <boost/program_options.hpp>
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "grabcut3d/binary_scores.h"
+#include "grabcut3d/error.h"
+#include "grabcut3d/grabcut3d_mesh.h"
+#include "grabcut3d/io.h"
+#include "grabcut3d/prompt_io.h"
+
+namespace grabcut3d::cli {
+
+namespace po = boost::program_options;
+
+namespace {
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+int runSegment(const std::vector<std::string>& arguments) {
+  std::string mesh_path, prompt_path, labels_path, output_path, report_path, truth_path;
+  int truth_object = 1;
+  Parameters parameters;
+  po::options_description options(
+      "usage: grabcut3d segment --mesh SCENE --prompt PROMPT.json --labels OUT.txt "
+      "[--output OBJECT.ply] [--report REPORT.json]\n\n"
+      "Segments SCENE (.ply, .obj, .stl, .vtk, .vtp) with the boxes of PROMPT.json and writes\n"
+      "one line per face (1 object, 0 rest). Files are written whole or not at all.\n\noptions");
+  options.add_options()
+      ("help,h", "show this help")
+      ("mesh", po::value(&mesh_path)->required(), "scene mesh")
+      ("prompt", po::value(&prompt_path)->required(), "prompt JSON with one or more boxes")
+      ("labels", po::value(&labels_path)->required(), "output: one 0/1 line per face")
+      ("output", po::value(&output_path), "output: the object as a binary PLY mesh")
+      ("report", po::value(&report_path), "output: JSON report (counts, energy, timings)")
+      ("truth", po::value(&truth_path), "per-face ground-truth ids: print the IoU")
+      ("object", po::value(&truth_object)->default_value(1), "the id of the object in --truth")
+      ("gamma", po::value(&parameters.gamma)->default_value(parameters.gamma), "smoothness weight")
+      ("sigma-v", po::value(&parameters.sigma_v)->default_value(parameters.sigma_v), "smoothness scale")
+      ("sigma-u", po::value(&parameters.sigma_u)->default_value(parameters.sigma_u), "data term scale")
+      ("max-iterations", po::value(&parameters.max_iterations)->default_value(parameters.max_iterations),
+       "cap on refinement iterations");
+  po::variables_map values;
+  po::store(po::command_line_parser(arguments).options(options).run(), values);
+  if (values.count("help")) {
+    std::cout << options << "\n";
+    return 0;
+  }
+  po::notify(values);
+  validateParameters(parameters);
+
+  // Everything is read and checked before anything is written.
+  const std::vector<BoxPrompt> boxes = readPrompt(prompt_path);
+  const auto load_start = std::chrono::steady_clock::now();
+  auto mesh = std::make_shared<pcl::PolygonMesh>(loadMesh(mesh_path));
+  const double load_seconds = secondsSince(load_start);
+  const std::int64_t num_faces = static_cast<std::int64_t>(mesh->polygons.size());
+  std::vector<std::int32_t> truth;
+  if (!truth_path.empty()) truth = readLabels(truth_path, num_faces);
+
+  const auto segment_start = std::chrono::steady_clock::now();
+  GrabCut3DMesh grabcut;
+  grabcut.setInputMesh(mesh);
+  grabcut.setBoxes(boxes);
+  grabcut.setParameters(parameters);
+  pcl::PolygonMesh object;
+  pcl::PointIndices object_faces;
+  if (output_path.empty()) {
+    grabcut.segment(object_faces);
+  } else {
+    grabcut.segment(object);
+  }
+  const double total_after_load = secondsSince(segment_start);
+  const SegmentationResult& result = grabcut.getResult();
+  if (result.initial_foreground == 0) {
+    throw Error(prompt_path + ": no face of " + mesh_path +
+                " lies inside the box(es): nothing to segment");
+  }
+
+  nlohmann::json report = {
+      {"mesh", mesh_path},
+      {"prompt", prompt_path},
+      {"faces", num_faces},
+      {"boxes", boxes.size()},
+      {"faces_in_boxes", result.initial_foreground},
+      {"object_faces", result.object_nodes},
+      {"iterations", result.iterations},
+      {"converged", result.converged},
+      {"energy", result.energy},
+      {"energy_per_iteration", result.energy_per_iteration},
+      {"normalisers",
+       {{"mean_geodesic", result.weights.mean_geodesic},
+        {"mean_angular", result.weights.mean_angular},
+        {"links", result.weights.normalising_links}}}};
+  const MeshTopologyReport& topology = grabcut.getTopologyReport();
+  report["topology"] = {{"manifold_edges", topology.manifold_edges},
+                        {"boundary_edges", topology.boundary_edges},
+                        {"nonmanifold_edges", topology.nonmanifold_edges},
+                        {"degenerate_faces", topology.degenerate_faces},
+                        {"flipped_faces", topology.flipped_faces},
+                        {"orientation_conflicts", topology.orientation_conflicts},
+                        {"components", topology.components}};
+  nlohmann::json timings = {{"load", load_seconds}, {"total_after_load", total_after_load}};
+  for (const auto& [stage, seconds] : result.timings) timings[stage] = seconds;
+  report["timings"] = timings;
+
+  std::cout << std::fixed << std::setprecision(3);
+  std::cout << "faces: " << num_faces << ", in the box(es): " << result.initial_foreground
+            << ", object: " << result.object_nodes << ", iterations: " << result.iterations
+            << (result.converged ? "" : " (cap reached)") << "\n";
+  std::cout << "time: load " << load_seconds << " s, segmentation " << total_after_load << " s\n";
+  if (!truth.empty()) {
+    std::vector<std::uint8_t> truth_mask(truth.size());
+    for (std::size_t f = 0; f < truth.size(); ++f) truth_mask[f] = truth[f] == truth_object;
+    const BinaryScores scores = scoreBinary(result.labels, truth_mask);
+    std::cout << "IoU against the ground truth (" << truth_path << ", object " << truth_object
+              << "): " << std::setprecision(4) << scores.iou() << "\n";
+    report["truth"] = {{"file", truth_path},
+                       {"object", truth_object},
+                       {"iou", scores.iou()},
+                       {"precision", scores.precision()},
+                       {"recall", scores.recall()}};
+  }
+
+  writeLabels(labels_path, result.labels);
+  std::cout << "labels written to " << labels_path << "\n";
+  if (!output_path.empty()) {
+    saveMeshPLY(output_path, object);
+    std::cout << "object mesh written to " << output_path << "\n";
+  }
+  if (!report_path.empty()) {
+    writeTextFileAtomically(report_path, report.dump(2) + "\n");
+    std::cout << "report written to " << report_path << "\n";
+  }
+  return 0;
+}
+
+}  // namespace grabcut3d::cli

@@ -1,0 +1,9 @@
+# The dependencies of every grabcut3d library, shared by the build and the installed package
+# config (which includes this file through find_dependency-style calls).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+find_package(PCL 1.13 REQUIRED COMPONENTS common io)
+find_package(VTK 9.1 REQUIRED COMPONENTS
+  CommonCore CommonDataModel CommonExecutionModel FiltersCore FiltersSources
+  IOPLY IOGeometry IOLegacy IOXML)
+find_package(nlohmann_json 3.10 REQUIRED)

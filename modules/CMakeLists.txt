@@ -1,0 +1,6 @@
+include(grabcut3dModule)
+add_subdirectory(core)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/synthetic/CMakeLists.txt)
+  add_subdirectory(synthetic)
+endif()
+add_subdirectory(evaluation)

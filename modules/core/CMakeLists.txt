@@ -1,0 +1,20 @@
+# The algorithm (graph, prompts, weights, data term, max-flow, refinement) needs only Eigen;
+# PCL and VTK enter through the mesh conversion, the readers and the PCL-style class.
+grabcut3d_add_module(core
+  SOURCES
+    src/box_prompt.cpp
+    src/data_term.cpp
+    src/edge_weights.cpp
+    src/grabcut3d_mesh.cpp
+    src/max_flow.cpp
+    src/mesh_conversion.cpp
+    src/mesh_graph.cpp
+    src/mesh_io.cpp
+    src/parameters.cpp
+    src/prompt_io.cpp
+    src/segmentation.cpp
+    src/surface_graph.cpp
+  PUBLIC_DEPENDS
+    Eigen3::Eigen pcl_common ${VTK_LIBRARIES}
+  PRIVATE_DEPENDS
+    pcl_io nlohmann_json::nlohmann_json)

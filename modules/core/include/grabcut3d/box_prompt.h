@@ -1,0 +1,58 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace grabcut3d {
+
+/// A pinhole camera in the OpenCV convention: camera x right, y down, z forward.
+/// A world point p maps to c = world_to_camera * p and to the pixel
+///   u = fx * c.x / c.z + cx,   v = fy * c.y / c.z + cy.
+struct PinholeCamera {
+  int width = 640;
+  int height = 480;
+  double fx = 525.0;
+  double fy = 525.0;
+  double cx = 319.5;
+  double cy = 239.5;
+  Eigen::Matrix4d world_to_camera = Eigen::Matrix4d::Identity();
+
+  /// The point in camera coordinates.
+  Eigen::Vector3d toCamera(const Eigen::Vector3d& world) const;
+  /// The pixel of a point in camera coordinates (meaningless for c.z <= 0).
+  Eigen::Vector2d project(const Eigen::Vector3d& camera_point) const;
+  /// The camera centre in world coordinates.
+  Eigen::Vector3d centre() const;
+};
+
+/// A pixel rectangle [u_min, u_max] x [v_min, v_max], bounds included.
+struct PixelRect {
+  double u_min = 0, v_min = 0, u_max = 0, v_max = 0;
+};
+
+/// One box drawn by the user: the camera it was drawn in, the rectangle, and an optional
+/// depth range [near, far] in camera z. Its frustum is the set of points in front of the
+/// camera (c.z > 0), inside the depth range when given, whose pixel lies in the rectangle.
+struct BoxPrompt {
+  PinholeCamera camera;
+  PixelRect rect;
+  std::optional<std::pair<double, double>> depth;
+
+  bool contains(const Eigen::Vector3d& world_point) const;
+};
+
+/// Throws grabcut3d::Error naming the box (by index) and the field that is invalid: image size,
+/// focal lengths, a non-finite or singular world_to_camera (its last row must be 0 0 0 1),
+/// a rectangle that is inverted, empty or wholly outside the image, a depth range that is not
+/// 0 <= near < far.
+void validateBoxPrompt(const BoxPrompt& box, std::size_t index = 0);
+
+/// Foreground mask of the paper's bounding volume: 1 for points inside every box's frustum.
+/// An empty list of boxes throws, since it would make everything foreground by vacuity.
+std::vector<std::uint8_t> insideAllFrusta(const std::vector<Eigen::Vector3d>& points,
+                                          const std::vector<BoxPrompt>& boxes);
+
+}  // namespace grabcut3d

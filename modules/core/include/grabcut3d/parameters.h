@@ -1,0 +1,37 @@
+#pragma once
+
+#include <limits>
+
+namespace grabcut3d {
+
+/// Parameters of the 3D GrabCut energy E = sum U + gamma * sum V (Meyer and Do, section 2.2).
+/// The defaults are the paper's values where it gives them; sigma_v and sigma_u are ours
+/// (docs/parameters.md explains the choice).
+struct Parameters {
+  /// Weight of the smoothness term against the data term.
+  double gamma = 150.0;
+  /// D = alpha * d_delta / <d_delta> + (1 - alpha) * d_theta / <d_theta>.
+  double alpha = 0.25;
+  /// d_theta = mu * (1 - cos theta): mu on convex and on concave edges (minima rule).
+  double mu_convex = 0.1;
+  double mu_concave = 1.0;
+  /// Smoothness V = exp(-D / sigma_v). D is normalised to a mean of about 1, so sigma_v = 1
+  /// keeps a typical edge strongly linked (e^-1 * gamma ~ 55, far above one face's data cost)
+  /// and lets the cut through only where D is several times the mean: creases.
+  double sigma_v = 1.0;
+  /// Data term 1 - exp(-G / sigma_u) with G = g / <g> of mean 1: sigma_u = 1 gives a face at
+  /// the mean path distance from the background a cost of 0.63.
+  double sigma_u = 1.0;
+  /// Cost K of labelling a face outside the box(es) foreground. Infinity (the default) makes
+  /// those faces hard background, so they never enter the flow graph; a finite K builds the
+  /// graph over every face.
+  double hard_background_cost = std::numeric_limits<double>::infinity();
+  /// Cap on graph-cut solves in the iterative refinement (the loop also stops as soon as the
+  /// labels no longer change).
+  int max_iterations = 10;
+};
+
+/// Throws grabcut3d::Error naming the first parameter out of its range.
+void validateParameters(const Parameters& parameters);
+
+}  // namespace grabcut3d

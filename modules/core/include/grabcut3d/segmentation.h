@@ -1,0 +1,65 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "grabcut3d/box_prompt.h"
+#include "grabcut3d/data_term.h"
+#include "grabcut3d/edge_weights.h"
+#include "grabcut3d/parameters.h"
+#include "grabcut3d/surface_graph.h"
+
+namespace grabcut3d {
+
+/// Seconds spent per stage, in the order the stages ran.
+using StageTimings = std::vector<std::pair<std::string, double>>;
+
+/// What one segmentation produced.
+struct SegmentationResult {
+  std::vector<std::uint8_t> labels;  ///< per node: 1 object, 0 rest
+  std::int64_t initial_foreground = 0;  ///< nodes inside the box(es)
+  std::int64_t object_nodes = 0;        ///< nodes labelled 1
+  int iterations = 0;                   ///< graph-cut solves run
+  bool converged = false;  ///< the last solve left the labels unchanged (else the cap stopped it)
+  double energy = 0.0;     ///< E(L) of the final labels under the last data term
+  std::vector<double> energy_per_iteration;
+  EdgeWeights weights;     ///< normalisers and per-link terms, for reports and tests
+  StageTimings timings;
+};
+
+/// E(L) = sum_f U(l_f) + gamma * sum over undirected links with different labels of
+/// exp(-D / sigma_v), for the data term of `foreground` (F; the rest is B with cost K for
+/// the label 1, infinite by default).
+double segmentationEnergy(const SurfaceGraph& graph, const EdgeWeights& weights,
+                          const DataTerm& data, const std::vector<std::uint8_t>& foreground,
+                          const std::vector<std::uint8_t>& labels, const Parameters& parameters);
+
+/// The stateful solver: holds a graph and the parameters; each segment() call runs the
+/// iterative refinement from an initial foreground. Its flow graph is built once per call and
+/// reused across refinement iterations: only the terminal capacities change.
+class GrabCutSolver {
+ public:
+  GrabCutSolver(std::shared_ptr<const SurfaceGraph> graph, const Parameters& parameters);
+  ~GrabCutSolver();
+
+  /// Refines the initial foreground F (one entry per node, 1 = inside the boxes).
+  SegmentationResult segment(const std::vector<std::uint8_t>& initial_foreground) const;
+  /// F from the boxes' frusta (node positions), then segment(F).
+  SegmentationResult segment(const std::vector<BoxPrompt>& boxes) const;
+
+  const Parameters& parameters() const { return parameters_; }
+  const SurfaceGraph& graph() const { return *graph_; }
+
+ private:
+  std::shared_ptr<const SurfaceGraph> graph_;
+  Parameters parameters_;
+};
+
+/// One-shot form: 3D GrabCut of `graph` prompted by `boxes`.
+SegmentationResult segmentSurface(const SurfaceGraph& graph, const std::vector<BoxPrompt>& boxes,
+                                  const Parameters& parameters = {});
+
+}  // namespace grabcut3d

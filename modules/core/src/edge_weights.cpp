@@ -1,0 +1,66 @@
+#include "grabcut3d/edge_weights.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "grabcut3d/error.h"
+
+namespace grabcut3d {
+
+bool isConvexLink(const Eigen::Vector3d& normal_i, const Eigen::Vector3d& position_i,
+                  const Eigen::Vector3d& normal_j, const Eigen::Vector3d& position_j) {
+  return (normal_i - normal_j).dot(position_i - position_j) > 0.0;
+}
+
+double angularDistance(const Eigen::Vector3d& normal_i, const Eigen::Vector3d& position_i,
+                       const Eigen::Vector3d& normal_j, const Eigen::Vector3d& position_j,
+                       const Parameters& parameters) {
+  if (normal_i.isZero() || normal_j.isZero()) return 0.0;
+  const double cosine = std::clamp(normal_i.dot(normal_j), -1.0, 1.0);
+  const double mu = isConvexLink(normal_i, position_i, normal_j, position_j)
+                        ? parameters.mu_convex
+                        : parameters.mu_concave;
+  return mu * (1.0 - cosine);
+}
+
+EdgeWeights computeEdgeWeights(const SurfaceGraph& graph, const Parameters& parameters,
+                               const std::vector<std::uint8_t>& region) {
+  const std::int32_t n = graph.numNodes();
+  if (!region.empty() && region.size() != static_cast<std::size_t>(n)) {
+    throw Error("edge weights: the region mask has " + std::to_string(region.size()) +
+                " entries for " + std::to_string(n) + " nodes");
+  }
+  EdgeWeights weights;
+  std::vector<double> angular(graph.neighbors.size());
+  double geodesic_sum = 0.0, angular_sum = 0.0;
+  for (std::int32_t i = 0; i < n; ++i) {
+    for (std::int64_t k = graph.offsets[i]; k < graph.offsets[i + 1]; ++k) {
+      const std::int32_t j = graph.neighbors[k];
+      angular[k] = angularDistance(graph.normals[i], graph.positions[i], graph.normals[j],
+                                   graph.positions[j], parameters);
+      // Each undirected link once: from its smaller end.
+      if (i < j && (region.empty() || region[i] || region[j])) {
+        geodesic_sum += graph.geodesic[k];
+        angular_sum += angular[k];
+        ++weights.normalising_links;
+      }
+    }
+  }
+  if (weights.normalising_links > 0) {
+    weights.mean_geodesic = geodesic_sum / double(weights.normalising_links);
+    weights.mean_angular = angular_sum / double(weights.normalising_links);
+  }
+  const double geodesic_scale =
+      weights.mean_geodesic > 0.0 ? parameters.alpha / weights.mean_geodesic : 0.0;
+  const double angular_scale =
+      weights.mean_angular > 0.0 ? (1.0 - parameters.alpha) / weights.mean_angular : 0.0;
+  weights.distance.resize(graph.neighbors.size());
+  weights.smoothness.resize(graph.neighbors.size());
+  for (std::size_t k = 0; k < graph.neighbors.size(); ++k) {
+    weights.distance[k] = geodesic_scale * graph.geodesic[k] + angular_scale * angular[k];
+    weights.smoothness[k] = std::exp(-weights.distance[k] / parameters.sigma_v);
+  }
+  return weights;
+}
+
+}  // namespace grabcut3d

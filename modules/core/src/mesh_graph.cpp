@@ -1,0 +1,241 @@
+#include "grabcut3d/mesh_graph.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include <Eigen/Geometry>
+
+#include "grabcut3d/error.h"
+
+namespace grabcut3d {
+
+void MeshArrays::addFace(std::initializer_list<std::int32_t> vertices) {
+  face_vertices.insert(face_vertices.end(), vertices.begin(), vertices.end());
+  face_offsets.push_back(static_cast<std::int64_t>(face_vertices.size()));
+}
+
+namespace {
+
+void validateMesh(const MeshArrays& mesh) {
+  if (mesh.face_offsets.empty() || mesh.face_offsets.front() != 0 ||
+      mesh.face_offsets.back() != static_cast<std::int64_t>(mesh.face_vertices.size())) {
+    throw Error("mesh: face offsets do not span the face vertex list");
+  }
+  for (std::int32_t v = 0; v < mesh.numPoints(); ++v) {
+    if (!mesh.points[v].allFinite()) {
+      throw Error("mesh: vertex " + std::to_string(v) +
+                  " has a non-finite coordinate (NaN or infinity); expected finite x, y, z");
+    }
+  }
+  for (std::int32_t f = 0; f < mesh.numFaces(); ++f) {
+    const std::int64_t size = mesh.face_offsets[f + 1] - mesh.face_offsets[f];
+    if (size < 3) {
+      throw Error("mesh: face " + std::to_string(f) + " has " + std::to_string(size) +
+                  " vertices; a face needs at least 3");
+    }
+    for (std::int64_t k = mesh.face_offsets[f]; k < mesh.face_offsets[f + 1]; ++k) {
+      const std::int32_t v = mesh.face_vertices[k];
+      if (v < 0 || v >= mesh.numPoints()) {
+        throw Error("mesh: face " + std::to_string(f) + " names vertex " + std::to_string(v) +
+                    ", outside the " + std::to_string(mesh.numPoints()) + " vertices");
+      }
+    }
+  }
+}
+
+// Area-weighted centroid of the fan triangulation, Newell normal and area of one polygon.
+void faceGeometry(const MeshArrays& mesh, std::int32_t f, Eigen::Vector3d& centroid,
+                  Eigen::Vector3d& normal, double& area) {
+  const std::int64_t begin = mesh.face_offsets[f], end = mesh.face_offsets[f + 1];
+  const Eigen::Vector3d origin = mesh.points[mesh.face_vertices[begin]].cast<double>();
+  Eigen::Vector3d newell = Eigen::Vector3d::Zero();
+  Eigen::Vector3d weighted = Eigen::Vector3d::Zero();
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  double fan_area = 0.0;
+  for (std::int64_t k = begin; k < end; ++k) {
+    const Eigen::Vector3d a = mesh.points[mesh.face_vertices[k]].cast<double>() - origin;
+    const std::int64_t next = (k + 1 == end) ? begin : k + 1;
+    const Eigen::Vector3d b = mesh.points[mesh.face_vertices[next]].cast<double>() - origin;
+    newell += a.cross(b);
+    mean += a;
+    if (k > begin && next != begin) {
+      const double triangle = 0.5 * a.cross(b).norm();
+      weighted += triangle * (a + b) / 3.0;
+      fan_area += triangle;
+    }
+  }
+  const double length = newell.norm();
+  area = 0.5 * length;
+  normal = length > 0.0 ? Eigen::Vector3d(newell / length) : Eigen::Vector3d::Zero();
+  // A degenerate polygon has no area to weight by: its vertex mean is the natural centre.
+  centroid = origin + (fan_area > 0.0 ? Eigen::Vector3d(weighted / fan_area)
+                                      : Eigen::Vector3d(mean / double(end - begin)));
+}
+
+// One polygon side, bucketed under its smaller vertex index.
+struct HalfEdge {
+  std::int32_t other_vertex;  // the larger index
+  std::int32_t face;
+  bool forward;  // the face walks small -> large
+};
+
+}  // namespace
+
+SurfaceGraph buildFaceGraph(const MeshArrays& mesh, MeshTopologyReport* report) {
+  validateMesh(mesh);
+  MeshTopologyReport stats;
+  const std::int32_t num_faces = mesh.numFaces();
+  SurfaceGraph graph;
+  graph.positions.resize(num_faces);
+  graph.normals.resize(num_faces);
+  graph.areas.resize(num_faces);
+  for (std::int32_t f = 0; f < num_faces; ++f) {
+    faceGeometry(mesh, f, graph.positions[f], graph.normals[f], graph.areas[f]);
+    if (graph.areas[f] == 0.0) ++stats.degenerate_faces;
+  }
+
+  // Counting sort of polygon sides by their smaller vertex: sides sharing both vertices then
+  // sit together in a short bucket, which beats a global sort and a hash map.
+  const std::size_t num_points = mesh.points.size();
+  std::vector<std::int64_t> bucket(num_points + 1, 0);
+  auto for_each_side = [&](auto&& visit) {
+    for (std::int32_t f = 0; f < num_faces; ++f) {
+      const std::int64_t begin = mesh.face_offsets[f], end = mesh.face_offsets[f + 1];
+      for (std::int64_t k = begin; k < end; ++k) {
+        const std::int32_t a = mesh.face_vertices[k];
+        const std::int32_t b = mesh.face_vertices[k + 1 == end ? begin : k + 1];
+        if (a != b) visit(a, b, f);
+      }
+    }
+  };
+  for_each_side([&](std::int32_t a, std::int32_t b, std::int32_t) { ++bucket[std::min(a, b) + 1]; });
+  for (std::size_t v = 0; v < num_points; ++v) bucket[v + 1] += bucket[v];
+  std::vector<HalfEdge> sides(static_cast<std::size_t>(bucket.back()));
+  {
+    std::vector<std::int64_t> fill(bucket.begin(), bucket.end() - 1);
+    for_each_side([&](std::int32_t a, std::int32_t b, std::int32_t f) {
+      sides[fill[std::min(a, b)]++] = HalfEdge{std::max(a, b), f, a < b};
+    });
+  }
+
+  LinkList links;
+  links.source.reserve(sides.size());
+  links.target.reserve(sides.size());
+  links.geodesic.reserve(sides.size());
+  // Whether two faces walk their shared manifold edge the same way (a winding disagreement).
+  std::vector<std::int32_t> manifold_a, manifold_b;
+  std::vector<std::uint8_t> manifold_same_direction;
+  for (std::size_t v = 0; v < num_points; ++v) {
+    const auto first = sides.begin() + bucket[v], last = sides.begin() + bucket[v + 1];
+    std::stable_sort(first, last, [](const HalfEdge& x, const HalfEdge& y) {
+      return x.other_vertex < y.other_vertex;
+    });
+    for (auto group = first; group != last;) {
+      auto group_end = group;
+      while (group_end != last && group_end->other_vertex == group->other_vertex) ++group_end;
+      const std::ptrdiff_t size = group_end - group;
+      if (size == 1) ++stats.boundary_edges;
+      if (size == 2) ++stats.manifold_edges;
+      if (size > 2) ++stats.nonmanifold_edges;
+      const Eigen::Vector3d midpoint =
+          0.5 * (mesh.points[v] + mesh.points[group->other_vertex]).cast<double>();
+      for (auto x = group; x != group_end; ++x) {
+        for (auto y = x + 1; y != group_end; ++y) {
+          if (x->face == y->face) continue;
+          const double length = (graph.positions[x->face] - midpoint).norm() +
+                                (midpoint - graph.positions[y->face]).norm();
+          links.source.push_back(x->face);
+          links.target.push_back(y->face);
+          links.geodesic.push_back(length);
+          links.source.push_back(y->face);
+          links.target.push_back(x->face);
+          links.geodesic.push_back(length);
+          if (size == 2) {
+            manifold_a.push_back(x->face);
+            manifold_b.push_back(y->face);
+            manifold_same_direction.push_back(x->forward == y->forward);
+          }
+        }
+      }
+      group = group_end;
+    }
+  }
+  assignLinks(links, graph);
+
+  // Orientation: propagate a flip bit across manifold edges (flip differs where the windings
+  // agree), one breadth-first walk per component over a CSR of the manifold edges.
+  std::vector<std::int64_t> m_offsets(static_cast<std::size_t>(num_faces) + 1, 0);
+  for (std::size_t e = 0; e < manifold_a.size(); ++e) {
+    ++m_offsets[manifold_a[e] + 1];
+    ++m_offsets[manifold_b[e] + 1];
+  }
+  for (std::int32_t f = 0; f < num_faces; ++f) m_offsets[f + 1] += m_offsets[f];
+  std::vector<std::pair<std::int32_t, std::uint8_t>> m_links(
+      static_cast<std::size_t>(m_offsets.back()));
+  {
+    std::vector<std::int64_t> fill(m_offsets.begin(), m_offsets.end() - 1);
+    for (std::size_t e = 0; e < manifold_a.size(); ++e) {
+      m_links[fill[manifold_a[e]]++] = {manifold_b[e], manifold_same_direction[e]};
+      m_links[fill[manifold_b[e]]++] = {manifold_a[e], manifold_same_direction[e]};
+    }
+  }
+  std::vector<std::int8_t> flip(num_faces, -1);
+  std::vector<std::int32_t> queue;
+  std::vector<std::int32_t> component_faces;
+  for (std::int32_t seed = 0; seed < num_faces; ++seed) {
+    if (flip[seed] >= 0) continue;
+    flip[seed] = 0;
+    component_faces.clear();
+    component_faces.push_back(seed);
+    double kept_area = 0.0, flipped_area = 0.0;
+    for (std::size_t head = 0; head < component_faces.size(); ++head) {
+      const std::int32_t f = component_faces[head];
+      (flip[f] ? flipped_area : kept_area) += graph.areas[f];
+      for (std::int64_t k = m_offsets[f]; k < m_offsets[f + 1]; ++k) {
+        const auto [g, same_direction] = m_links[k];
+        const std::int8_t wanted = static_cast<std::int8_t>(flip[f] ^ same_direction);
+        if (flip[g] < 0) {
+          flip[g] = wanted;
+          component_faces.push_back(g);
+        }
+      }
+    }
+    const std::int8_t reverse_all = flipped_area > kept_area ? 1 : 0;
+    for (std::int32_t f : component_faces) {
+      flip[f] ^= reverse_all;
+      if (flip[f]) {
+        graph.normals[f] = -graph.normals[f];
+        ++stats.flipped_faces;
+      }
+    }
+  }
+
+  for (std::size_t e = 0; e < manifold_a.size(); ++e) {
+    if ((flip[manifold_a[e]] ^ flip[manifold_b[e]]) != manifold_same_direction[e])
+      ++stats.orientation_conflicts;
+  }
+
+  // Components of the whole face graph (non-manifold links included).
+  std::vector<std::uint8_t> seen(num_faces, 0);
+  for (std::int32_t seed = 0; seed < num_faces; ++seed) {
+    if (seen[seed]) continue;
+    ++stats.components;
+    seen[seed] = 1;
+    queue.assign(1, seed);
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+      const std::int32_t f = queue[head];
+      for (std::int64_t k = graph.offsets[f]; k < graph.offsets[f + 1]; ++k) {
+        const std::int32_t g = graph.neighbors[k];
+        if (!seen[g]) {
+          seen[g] = 1;
+          queue.push_back(g);
+        }
+      }
+    }
+  }
+  if (report) *report = stats;
+  return graph;
+}
+
+}  // namespace grabcut3d

@@ -1,0 +1,204 @@
+#include "grabcut3d/io.h"
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include <pcl/io/ply_io.h>
+#include <pcl/io/vtk_lib_io.h>
+#include <vtkAlgorithm.h>
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
+#include <vtkOBJReader.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataReader.h>
+#include <vtkSTLReader.h>
+#include <vtkSmartPointer.h>
+#include <vtkXMLPolyDataReader.h>
+
+#include "grabcut3d/error.h"
+
+namespace grabcut3d {
+
+namespace {
+
+std::string lowerExtension(const std::string& path) {
+  const std::size_t slash = path.find_last_of('/');
+  const std::size_t dot = path.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+  std::string extension = path.substr(dot);
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return extension;
+}
+
+std::string parentFolder(const std::string& path) {
+  const std::size_t slash = path.find_last_of('/');
+  if (slash == std::string::npos) return ".";
+  return slash == 0 ? "/" : path.substr(0, slash);
+}
+
+// Keeps VTK's error text for our message instead of letting it reach the console.
+struct VtkErrorCatcher {
+  std::string message;
+  vtkSmartPointer<vtkCallbackCommand> callback = vtkSmartPointer<vtkCallbackCommand>::New();
+
+  explicit VtkErrorCatcher(vtkAlgorithm* reader) {
+    callback->SetClientData(this);
+    callback->SetCallback([](vtkObject*, unsigned long, void* client, void* data) {
+      auto* self = static_cast<VtkErrorCatcher*>(client);
+      if (self->message.empty() && data) self->message = static_cast<const char*>(data);
+    });
+    reader->AddObserver(vtkCommand::ErrorEvent, callback);
+    reader->AddObserver(vtkCommand::WarningEvent, callback);
+  }
+};
+
+template <typename Reader>
+vtkSmartPointer<vtkPolyData> readWithVtk(const std::string& path) {
+  auto reader = vtkSmartPointer<Reader>::New();
+  VtkErrorCatcher errors(reader);
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  if (!errors.message.empty() || reader->GetErrorCode() != 0) {
+    std::string text = errors.message;
+    while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+    throw Error(path + ": not a readable mesh" + (text.empty() ? "" : " (VTK: " + text + ")"));
+  }
+  return reader->GetOutput();
+}
+
+}  // namespace
+
+void requireReadableFile(const std::string& path) {
+  struct stat info;
+  if (::stat(path.c_str(), &info) != 0) {
+    throw Error(path + ": " + std::strerror(errno));
+  }
+  if (S_ISDIR(info.st_mode)) throw Error(path + ": is a directory, expected a file");
+  if (!S_ISREG(info.st_mode)) throw Error(path + ": is not a regular file");
+  if (::access(path.c_str(), R_OK) != 0) throw Error(path + ": cannot be read (" + std::strerror(errno) + ")");
+}
+
+void writeFileAtomically(const std::string& path,
+                         const std::function<void(const std::string&)>& write) {
+  const std::string folder = parentFolder(path);
+  struct stat info;
+  if (::stat(folder.c_str(), &info) != 0 || !S_ISDIR(info.st_mode)) {
+    throw Error(path + ": the folder " + folder + " does not exist");
+  }
+  if (::stat(path.c_str(), &info) == 0 && S_ISDIR(info.st_mode)) {
+    throw Error(path + ": is a directory, expected a file path to write");
+  }
+  const std::string temporary =
+      path + ".tmp-" + std::to_string(::getpid()) + lowerExtension(path);
+  try {
+    write(temporary);
+  } catch (...) {
+    std::remove(temporary.c_str());
+    throw;
+  }
+  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+    const std::string reason = std::strerror(errno);
+    std::remove(temporary.c_str());
+    throw Error(path + ": cannot be written (" + reason + ")");
+  }
+}
+
+void writeTextFileAtomically(const std::string& path, const std::string& contents) {
+  writeFileAtomically(path, [&](const std::string& temporary) {
+    std::ofstream out(temporary, std::ios::binary);
+    if (!out) throw Error(path + ": cannot be written (" + std::strerror(errno) + ")");
+    out << contents;
+    out.close();
+    if (!out) throw Error(path + ": writing failed (" + std::strerror(errno) + ")");
+  });
+}
+
+pcl::PolygonMesh loadMesh(const std::string& path) {
+  const std::string extension = lowerExtension(path);
+  static const char* const kKnown = ".ply, .obj, .stl, .vtk, .vtp";
+  if (extension != ".ply" && extension != ".obj" && extension != ".stl" && extension != ".vtk" &&
+      extension != ".vtp") {
+    throw Error(path + ": unknown mesh extension '" + extension + "', expected one of " + kKnown);
+  }
+  requireReadableFile(path);
+  pcl::PolygonMesh mesh;
+  if (extension == ".ply") {
+    pcl::PLYReader reader;
+    if (reader.read(path, mesh) < 0) throw Error(path + ": not a readable PLY mesh");
+  } else {
+    vtkSmartPointer<vtkPolyData> polydata;
+    if (extension == ".obj") polydata = readWithVtk<vtkOBJReader>(path);
+    if (extension == ".stl") polydata = readWithVtk<vtkSTLReader>(path);
+    if (extension == ".vtk") polydata = readWithVtk<vtkPolyDataReader>(path);
+    if (extension == ".vtp") polydata = readWithVtk<vtkXMLPolyDataReader>(path);
+    if (!polydata) throw Error(path + ": holds no polydata");
+    pcl::io::vtk2mesh(polydata, mesh);
+  }
+  if (mesh.polygons.empty()) throw Error(path + ": has no faces (a mesh with polygons is expected)");
+  return mesh;
+}
+
+void saveMeshPLY(const std::string& path, const pcl::PolygonMesh& mesh) {
+  writeFileAtomically(path, [&](const std::string& temporary) {
+    if (pcl::io::savePLYFileBinary(temporary, mesh) < 0) {
+      throw Error(path + ": the PLY file cannot be written");
+    }
+  });
+}
+
+namespace {
+template <typename T>
+void writeLabelLines(const std::string& path, const std::vector<T>& labels) {
+  std::string text;
+  text.reserve(labels.size() * 2);
+  for (T label : labels) {
+    text += std::to_string(static_cast<long long>(label));
+    text += '\n';
+  }
+  writeTextFileAtomically(path, text);
+}
+}  // namespace
+
+void writeLabels(const std::string& path, const std::vector<std::uint8_t>& labels) {
+  writeLabelLines(path, labels);
+}
+
+void writeLabels(const std::string& path, const std::vector<std::int32_t>& labels) {
+  writeLabelLines(path, labels);
+}
+
+std::vector<std::int32_t> readLabels(const std::string& path, std::int64_t expected_count) {
+  requireReadableFile(path);
+  std::ifstream in(path);
+  std::vector<std::int32_t> labels;
+  std::string line;
+  std::int64_t number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::istringstream fields(line);
+    long long value;
+    std::string rest;
+    if (!(fields >> value) || (fields >> rest) || value < std::numeric_limits<std::int32_t>::min() ||
+        value > std::numeric_limits<std::int32_t>::max()) {
+      throw Error(path + ":" + std::to_string(number) + ": expected one integer label, got '" +
+                  line + "'");
+    }
+    labels.push_back(static_cast<std::int32_t>(value));
+  }
+  if (expected_count >= 0 && static_cast<std::int64_t>(labels.size()) != expected_count) {
+    throw Error(path + ": has " + std::to_string(labels.size()) + " labels, expected " +
+                std::to_string(expected_count) + " (one per face)");
+  }
+  return labels;
+}
+
+}  // namespace grabcut3d

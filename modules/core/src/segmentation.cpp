@@ -1,0 +1,180 @@
+#include "grabcut3d/segmentation.h"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "grabcut3d/error.h"
+#include "grabcut3d/max_flow.h"
+
+namespace grabcut3d {
+
+namespace {
+
+class Stopwatch {
+ public:
+  /// Seconds since construction or the previous lap.
+  double lap() {
+    const auto now = std::chrono::steady_clock::now();
+    const double seconds = std::chrono::duration<double>(now - last_).count();
+    last_ = now;
+    return seconds;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+/// The s-t network of the cut: source = object, sink = rest. With hard background (K = inf)
+/// only the initial foreground takes part; the links from it to B become sink capacity, since
+/// B is fixed to 0. Faces that later leave F stay in the network, pinned to the sink.
+class FlowNetwork {
+ public:
+  FlowNetwork(const SurfaceGraph& graph, const EdgeWeights& weights,
+              const std::vector<std::uint8_t>& initial_foreground, const Parameters& parameters)
+      : hard_background_(std::isinf(parameters.hard_background_cost)),
+        background_cost_(parameters.hard_background_cost) {
+    const std::int32_t n = graph.numNodes();
+    flow_node_.assign(n, -1);
+    for (std::int32_t i = 0; i < n; ++i) {
+      if (!hard_background_ || initial_foreground[i]) {
+        flow_node_[i] = static_cast<std::int32_t>(graph_node_.size());
+        graph_node_.push_back(i);
+      }
+    }
+    flow_.reset(static_cast<int>(graph_node_.size()));
+    boundary_capacity_.assign(graph_node_.size(), 0.0);
+    for (std::int32_t i : graph_node_) {
+      for (std::int64_t k = graph.offsets[i]; k < graph.offsets[i + 1]; ++k) {
+        const std::int32_t j = graph.neighbors[k];
+        const double capacity = parameters.gamma * weights.smoothness[k];
+        if (flow_node_[j] < 0) {
+          boundary_capacity_[flow_node_[i]] += capacity;
+        } else if (i < j) {
+          flow_.addEdge(flow_node_[i], flow_node_[j], capacity, capacity);
+        }
+      }
+    }
+  }
+
+  /// Terminal capacities for the data term of F: cutting source->f pays U(0) of F faces,
+  /// cutting f->sink pays the label 1 (K on B, the links into fixed background on F).
+  void setDataTerm(const DataTerm& data, const std::vector<std::uint8_t>& foreground) {
+    for (std::size_t v = 0; v < graph_node_.size(); ++v) {
+      const std::int32_t i = graph_node_[v];
+      if (foreground[i]) {
+        flow_.setTerminalCapacities(static_cast<int>(v), data.background_cost[i],
+                                    boundary_capacity_[v]);
+      } else {
+        flow_.setTerminalCapacities(static_cast<int>(v), 0.0,
+                                    background_cost_ + boundary_capacity_[v]);
+      }
+    }
+  }
+
+  double solve() { return flow_.solve(); }
+
+  std::vector<std::uint8_t> labels() const {
+    std::vector<std::uint8_t> labels(flow_node_.size(), 0);
+    for (std::size_t v = 0; v < graph_node_.size(); ++v) {
+      labels[graph_node_[v]] = flow_.isSourceSide(static_cast<int>(v)) ? 1 : 0;
+    }
+    return labels;
+  }
+
+ private:
+  bool hard_background_;
+  double background_cost_;
+  std::vector<std::int32_t> flow_node_;   // per graph node, -1 when fixed to background
+  std::vector<std::int32_t> graph_node_;  // per flow node
+  std::vector<double> boundary_capacity_;
+  MaxFlow flow_;
+};
+
+std::int64_t countSet(const std::vector<std::uint8_t>& mask) {
+  std::int64_t count = 0;
+  for (std::uint8_t m : mask) count += m ? 1 : 0;
+  return count;
+}
+
+}  // namespace
+
+double segmentationEnergy(const SurfaceGraph& graph, const EdgeWeights& weights,
+                          const DataTerm& data, const std::vector<std::uint8_t>& foreground,
+                          const std::vector<std::uint8_t>& labels, const Parameters& parameters) {
+  double data_energy = 0.0, smoothness_energy = 0.0;
+  for (std::int32_t i = 0; i < graph.numNodes(); ++i) {
+    if (foreground[i] && !labels[i]) data_energy += data.background_cost[i];
+    if (!foreground[i] && labels[i]) data_energy += parameters.hard_background_cost;
+    for (std::int64_t k = graph.offsets[i]; k < graph.offsets[i + 1]; ++k) {
+      const std::int32_t j = graph.neighbors[k];
+      if (i < j && labels[i] != labels[j]) smoothness_energy += weights.smoothness[k];
+    }
+  }
+  return data_energy + parameters.gamma * smoothness_energy;
+}
+
+GrabCutSolver::GrabCutSolver(std::shared_ptr<const SurfaceGraph> graph,
+                             const Parameters& parameters)
+    : graph_(std::move(graph)), parameters_(parameters) {
+  if (!graph_) throw Error("GrabCutSolver: no graph given");
+  validateParameters(parameters_);
+}
+
+GrabCutSolver::~GrabCutSolver() = default;
+
+SegmentationResult GrabCutSolver::segment(const std::vector<BoxPrompt>& boxes) const {
+  Stopwatch watch;
+  const std::vector<std::uint8_t> inside = insideAllFrusta(graph_->positions, boxes);
+  const double frustum_seconds = watch.lap();
+  SegmentationResult result = segment(inside);
+  result.timings.insert(result.timings.begin(), {"frustum", frustum_seconds});
+  return result;
+}
+
+SegmentationResult GrabCutSolver::segment(const std::vector<std::uint8_t>& initial_foreground) const {
+  const SurfaceGraph& graph = *graph_;
+  if (initial_foreground.size() != static_cast<std::size_t>(graph.numNodes())) {
+    throw Error("segment: the initial foreground has " + std::to_string(initial_foreground.size()) +
+                " entries for " + std::to_string(graph.numNodes()) + " nodes");
+  }
+  SegmentationResult result;
+  result.initial_foreground = countSet(initial_foreground);
+  Stopwatch watch;
+  result.weights = computeEdgeWeights(graph, parameters_, initial_foreground);
+  result.timings.emplace_back("weights", watch.lap());
+  FlowNetwork network(graph, result.weights, initial_foreground, parameters_);
+  result.timings.emplace_back("graph_build", watch.lap());
+
+  double data_seconds = 0.0, flow_seconds = 0.0;
+  std::vector<std::uint8_t> foreground = initial_foreground;
+  while (result.iterations < parameters_.max_iterations) {
+    const DataTerm data = computeDataTerm(graph, result.weights, foreground, parameters_);
+    network.setDataTerm(data, foreground);
+    data_seconds += watch.lap();
+    network.solve();
+    std::vector<std::uint8_t> labels = network.labels();
+    flow_seconds += watch.lap();
+    ++result.iterations;
+    result.energy = segmentationEnergy(graph, result.weights, data, foreground, labels, parameters_);
+    result.energy_per_iteration.push_back(result.energy);
+    result.converged = labels == foreground;
+    foreground = std::move(labels);
+    if (result.converged) break;
+  }
+  result.timings.emplace_back("data_term", data_seconds);
+  result.timings.emplace_back("max_flow", flow_seconds);
+  result.labels = std::move(foreground);
+  result.object_nodes = countSet(result.labels);
+  return result;
+}
+
+SegmentationResult segmentSurface(const SurfaceGraph& graph, const std::vector<BoxPrompt>& boxes,
+                                  const Parameters& parameters) {
+  // Non-owning: the caller's graph outlives this call.
+  GrabCutSolver solver(std::shared_ptr<const SurfaceGraph>(&graph, [](const SurfaceGraph*) {}),
+                       parameters);
+  return solver.segment(boxes);
+}
+
+}  // namespace grabcut3d

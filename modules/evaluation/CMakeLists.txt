@@ -1,0 +1,3 @@
+grabcut3d_add_module(evaluation
+  SOURCES src/binary_scores.cpp
+  PUBLIC_DEPENDS grabcut3d::core)

@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# Configures and builds grabcut3d in Release into build/ (or $GRABCUT3D_BUILD_DIR).
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=${GRABCUT3D_BUILD_DIR:-$root/build}
+jobs=${GRABCUT3D_JOBS:-2}
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release "$@" > "$build.configure.log" 2>&1 || {
+  cat "$build.configure.log" >&2
+  exit 1
+}
+cmake --build "$build" -j "$jobs"

@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# The demo: set up, build, and extract the mug from the bundled scene with its box prompt.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+"$root/scripts/setup.sh"
+"$root/scripts/build.sh"
+build=${GRABCUT3D_BUILD_DIR:-$root/build}
+out=${GRABCUT3D_DEMO_OUT:-$root/out/demo}
+mkdir -p "$out"
+scene=$root/datasets/demo
+"$build/apps/cli/grabcut3d" segment \
+  --mesh "$scene/scene.ply" --prompt "$scene/object_1.prompt.json" \
+  --truth "$scene/scene.truth.txt" --object 1 \
+  --labels "$out/object.labels.txt" --output "$out/object.ply" --report "$out/report.json"

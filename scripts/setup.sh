@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages grabcut3d needs to build, test and run its demo.
+# Idempotent: when every package is already installed it only checks and returns.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config
+  libpcl-dev libvtk9-dev libeigen3-dev libflann-dev
+  libboost-dev libboost-graph-dev libboost-program-options-dev
+  nlohmann-json3-dev
+  googletest libgtest-dev
+  xvfb xauth
+)
+
+missing=()
+for package in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$package")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+echo "setup: installing ${missing[*]}"
+sudo_cmd=()
+if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
+"${sudo_cmd[@]}" apt-get update -qq
+DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends \
+  "${missing[@]}" > /tmp/grabcut3d-apt.log 2>&1 || {
+  tail -n 30 /tmp/grabcut3d-apt.log >&2
+  echo "setup: apt-get install failed (log: /tmp/grabcut3d-apt.log)" >&2
+  exit 1
+}
+echo "setup: done"

@@ -1,0 +1,10 @@
+# Application tests: the CLI run as a user runs it, and the installed CMake package used by a
+# consumer project.
+if(GRABCUT3D_BUILD_APPS)
+  add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TARGET_FILE:grabcut3d>)
+  set_tests_properties(cli PROPERTIES TIMEOUT 300)
+endif()
+add_test(NAME package_consumer
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_package.sh
+    ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/consumer)
+set_tests_properties(package_consumer PROPERTIES TIMEOUT 600)

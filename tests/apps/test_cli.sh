@@ -1,0 +1,66 @@
+#!/usr/bin/env bash
+# The CLI as a user runs it: generate a scene, segment every object from its loose box, and
+# check the IoU, the output files, --help, and the errors for bad input (exit status 2, a
+# message naming the file, nothing half-written).
+set -uo pipefail
+cli=$1
+work=$(mktemp -d /tmp/grabcut3d_cli_XXXXXX)
+trap 'rm -rf "$work"' EXIT
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+
+expect_exit() {  # expect_exit STATUS PHRASE COMMAND...
+  local status=$1 phrase=$2
+  shift 2
+  "$@" > "$work/out.txt" 2> "$work/err.txt"
+  local got=$?
+  [ "$got" -eq "$status" ] || fail "'$*' exited $got, expected $status: $(cat "$work/err.txt")"
+  if [ -n "$phrase" ] && ! grep -qF -- "$phrase" "$work/out.txt" "$work/err.txt"; then
+    fail "'$*' did not say '$phrase': $(cat "$work/err.txt")"
+  fi
+}
+
+expect_exit 0 "usage: grabcut3d COMMAND" "$cli" --help
+expect_exit 0 "--prompt" "$cli" segment --help
+expect_exit 0 "--faces" "$cli" generate --help
+expect_exit 2 "unknown command" "$cli" frobnicate
+
+expect_exit 0 "written to" "$cli" generate --out "$work/scene" --faces 30000 --objects 4 --seed 7
+faces=$(wc -l < "$work/scene/scene.truth.txt")
+for k in 1 2 3 4; do
+  expect_exit 0 "IoU against the ground truth" "$cli" segment --mesh "$work/scene/scene.ply" \
+    --prompt "$work/scene/object_$k.prompt.json" --truth "$work/scene/scene.truth.txt" \
+    --object "$k" --labels "$work/labels_$k.txt" --output "$work/object_$k.ply" \
+    --report "$work/report_$k.json"
+  iou=$(sed -n 's/.*IoU against the ground truth.*: \([0-9.]*\)$/\1/p' "$work/out.txt")
+  awk -v x="$iou" 'BEGIN { exit !(x >= 0.95) }' || fail "object $k: IoU $iou < 0.95"
+  [ "$(wc -l < "$work/labels_$k.txt")" -eq "$faces" ] || fail "object $k: labels are not one per face"
+  grep -q '"total_after_load"' "$work/report_$k.json" || fail "report lacks total_after_load"
+  grep -q '"load"' "$work/report_$k.json" || fail "report lacks load"
+  head -c 3 "$work/object_$k.ply" | grep -q ply || fail "object $k: no PLY written"
+done
+
+# The same prompt gives the same labels (determinism across runs).
+"$cli" segment --mesh "$work/scene/scene.ply" --prompt "$work/scene/object_1.prompt.json" \
+  --labels "$work/again.txt" > /dev/null || fail "second run failed"
+cmp -s "$work/again.txt" "$work/labels_1.txt" || fail "labels differ between two runs"
+
+# Bad input: exit 2, the file named, no output written, an existing output kept.
+echo "keep" > "$work/keep.txt"
+echo '{"boxes": [' > "$work/broken.json"
+expect_exit 2 "broken.json: malformed JSON" "$cli" segment --mesh "$work/scene/scene.ply" \
+  --prompt "$work/broken.json" --labels "$work/keep.txt"
+[ "$(cat "$work/keep.txt")" = "keep" ] || fail "a failed run changed an existing output"
+expect_exit 2 "missing.ply" "$cli" segment --mesh "$work/missing.ply" \
+  --prompt "$work/scene/object_1.prompt.json" --labels "$work/none.txt"
+[ ! -e "$work/none.txt" ] || fail "a failed run wrote its labels"
+expect_exit 2 "does not exist" "$cli" segment --mesh "$work/scene/scene.ply" \
+  --prompt "$work/scene/object_1.prompt.json" --labels "$work/no/such/dir/labels.txt"
+sed 's/"fx": [0-9.]*/"fx": -5/' "$work/scene/object_1.prompt.json" > "$work/negative.json"
+expect_exit 2 "fx" "$cli" segment --mesh "$work/scene/scene.ply" --prompt "$work/negative.json" \
+  --labels "$work/none.txt"
+expect_exit 2 "required" "$cli" segment --mesh "$work/scene/scene.ply"
+ls "$work" | grep -q "\.tmp-" && fail "temporary files were left behind"
+
+echo "$((failures == 0 ? 1 : 0)) passed, $failures failed"
+[ "$failures" -eq 0 ]

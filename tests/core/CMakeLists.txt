@@ -1,0 +1,11 @@
+grabcut3d_add_test(test_core
+  SOURCES
+    test_box_prompt.cpp
+    test_data_term.cpp
+    test_edge_weights.cpp
+    test_grabcut3d_mesh.cpp
+    test_io.cpp
+    test_max_flow.cpp
+    test_mesh_graph.cpp
+    test_segmentation.cpp
+  LIBS grabcut3d::core grabcut3d::synthetic ${VTK_LIBRARIES})

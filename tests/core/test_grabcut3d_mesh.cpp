@@ -1,0 +1,124 @@
+// The PCL-style class end to end: inputs, errors, graph reuse, and the extraction of every
+// object of generated scenes from its loose box.
+
+#include <gtest/gtest.h>
+
+#include "grabcut3d/binary_scores.h"
+#include "grabcut3d/error.h"
+#include "grabcut3d/grabcut3d_mesh.h"
+#include "grabcut3d/mesh_conversion.h"
+#include "grabcut3d/synthetic_scene.h"
+#include "test_meshes.h"
+
+namespace grabcut3d {
+namespace {
+
+std::vector<std::uint8_t> objectMask(const SyntheticScene& scene, int label) {
+  std::vector<std::uint8_t> mask(scene.face_labels.size());
+  for (std::size_t f = 0; f < mask.size(); ++f) mask[f] = scene.face_labels[f] == label;
+  return mask;
+}
+
+TEST(GrabCut3DMesh, MissingInputsAreClearErrors) {
+  GrabCut3DMesh grabcut;
+  pcl::PointIndices faces;
+  EXPECT_THROW(grabcut.segment(faces), Error);  // no boxes, no mesh
+  grabcut.setBoxes({BoxPrompt{}});
+  try {
+    grabcut.segment(faces);
+    FAIL();
+  } catch (const Error& error) {
+    EXPECT_NE(std::string(error.what()).find("setInputMesh"), std::string::npos);
+  }
+  grabcut.setInputMesh(std::make_shared<pcl::PolygonMesh>());
+  EXPECT_THROW(grabcut.segment(faces), Error);  // no faces
+}
+
+class SyntheticScenes : public ::testing::TestWithParam<SyntheticSceneSpec> {};
+
+TEST_P(SyntheticScenes, EveryObjectFromItsLooseBoxReachesIou95) {
+  const SyntheticScene scene = generateSyntheticScene(GetParam());
+  auto mesh = std::make_shared<pcl::PolygonMesh>(polygonMeshFromArrays(scene.mesh));
+  GrabCut3DMesh grabcut;
+  grabcut.setInputMesh(mesh);
+  for (const SyntheticObject& object : scene.objects) {
+    grabcut.setBoxes({object.loose_box});
+    pcl::PointIndices faces;
+    grabcut.segment(faces);
+    const SegmentationResult& result = grabcut.getResult();
+    const BinaryScores scores = scoreBinary(result.labels, objectMask(scene, object.label));
+    EXPECT_GE(scores.iou(), 0.95) << "object " << object.label << " (" << object.shape
+                                  << "), iterations " << result.iterations;
+    EXPECT_EQ(faces.indices.size(), static_cast<std::size_t>(result.object_nodes));
+    // The box held more than the object: the cut did the work.
+    EXPECT_GT(result.initial_foreground, scores.true_positive + scores.false_negative);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Generated, SyntheticScenes,
+    ::testing::Values(SyntheticSceneSpec{30000, 4, 0.0, true, 1},
+                      SyntheticSceneSpec{30000, 4, 0.0, false, 2},
+                      SyntheticSceneSpec{60000, 5, 0.1, true, 3}));
+
+TEST(GrabCut3DMesh, GraphIsBuiltOnceAndBothOutputsAgree) {
+  const SyntheticScene scene = generateSyntheticScene(SyntheticSceneSpec{20000, 3, 0.0, true, 4});
+  auto mesh = std::make_shared<pcl::PolygonMesh>(polygonMeshFromArrays(scene.mesh));
+  GrabCut3DMesh grabcut;
+  grabcut.setInputMesh(mesh);
+  grabcut.setBoxes({scene.objects[0].loose_box});
+  pcl::PointIndices faces;
+  grabcut.segment(faces);
+  auto has_stage = [&](const std::string& stage) {
+    for (const auto& [name, seconds] : grabcut.getResult().timings)
+      if (name == stage) return true;
+    return false;
+  };
+  EXPECT_TRUE(has_stage("adjacency"));
+  const auto graph = grabcut.getGraph();
+  pcl::PolygonMesh object;
+  grabcut.segment(object);
+  EXPECT_FALSE(has_stage("adjacency"));
+  EXPECT_EQ(grabcut.getGraph(), graph);
+  EXPECT_EQ(object.polygons.size(), faces.indices.size());
+  // The object mesh keeps only the vertices its faces use.
+  EXPECT_LT(object.cloud.width, mesh->cloud.width);
+
+  // The same through VTK polydata.
+  GrabCut3DMesh from_vtk;
+  from_vtk.setInputPolyData(polyDataFromPolygonMesh(*mesh));
+  from_vtk.setBoxes({scene.objects[0].loose_box});
+  pcl::PointIndices vtk_faces;
+  from_vtk.segment(vtk_faces);
+  EXPECT_EQ(vtk_faces.indices, faces.indices);
+}
+
+TEST(GrabCut3DMesh, TwoViewsIntersect) {
+  const SyntheticScene scene = generateSyntheticScene(SyntheticSceneSpec{20000, 3, 0.0, true, 5});
+  const SyntheticObject& target = scene.objects[1];
+  // A second, much wider box from another object's camera: the intersection still holds the
+  // target, so the result must not get worse than with the target's box alone.
+  BoxPrompt wide = scene.objects[0].loose_box;
+  wide.rect = {0, 0, double(wide.camera.width), double(wide.camera.height)};
+  auto mesh = std::make_shared<pcl::PolygonMesh>(polygonMeshFromArrays(scene.mesh));
+  GrabCut3DMesh grabcut;
+  grabcut.setInputMesh(mesh);
+  pcl::PointIndices faces;
+  grabcut.setBoxes({target.loose_box});
+  grabcut.segment(faces);
+  const std::int64_t one_box_region = grabcut.getResult().initial_foreground;
+  const double one_box = scoreBinary(grabcut.getResult().labels, objectMask(scene, target.label)).iou();
+  grabcut.setBoxes({target.loose_box, wide});
+  grabcut.segment(faces);
+  EXPECT_LE(grabcut.getResult().initial_foreground, one_box_region);
+  EXPECT_GE(scoreBinary(grabcut.getResult().labels, objectMask(scene, target.label)).iou(),
+            one_box - 1e-9);
+  // Boxes around two different objects: the intersection holds neither.
+  grabcut.setBoxes({scene.objects[0].tight_box, scene.objects[2].tight_box});
+  grabcut.segment(faces);
+  EXPECT_LT(grabcut.getResult().object_nodes, 0.5 * std::count(scene.face_labels.begin(),
+                                                               scene.face_labels.end(), 1));
+}
+
+}  // namespace
+}  // namespace grabcut3d

@@ -1,0 +1,50 @@
+#pragma once
+
+// Small meshes with known topology, shared by the core tests.
+
+#include <cmath>
+
+#include "grabcut3d/mesh_graph.h"
+
+namespace grabcut3d::testing {
+
+/// A regular tetrahedron, outward winding: 4 faces, 6 manifold edges.
+inline MeshArrays tetrahedron() {
+  MeshArrays mesh;
+  mesh.points = {{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}};
+  mesh.addFace({0, 1, 2});
+  mesh.addFace({0, 3, 1});
+  mesh.addFace({0, 2, 3});
+  mesh.addFace({1, 3, 2});
+  return mesh;
+}
+
+/// A flat grid of nx x ny unit squares in the plane z = 0, each split into two triangles
+/// (counter-clockwise seen from +z, normals +z).
+inline MeshArrays grid(int nx, int ny) {
+  MeshArrays mesh;
+  for (int y = 0; y <= ny; ++y)
+    for (int x = 0; x <= nx; ++x) mesh.points.emplace_back(float(x), float(y), 0.0f);
+  auto id = [nx](int x, int y) { return y * (nx + 1) + x; };
+  for (int y = 0; y < ny; ++y) {
+    for (int x = 0; x < nx; ++x) {
+      mesh.addFace({id(x, y), id(x + 1, y), id(x + 1, y + 1)});
+      mesh.addFace({id(x, y), id(x + 1, y + 1), id(x, y + 1)});
+    }
+  }
+  return mesh;
+}
+
+/// Two triangles hinged on the edge (0,0,0)-(0,1,0), each leaning at `angle` radians from the
+/// plane z = 0, normals on the +z side: a valley (concave) when angle > 0, a ridge (convex)
+/// when angle < 0.
+inline MeshArrays hinge(double angle) {
+  MeshArrays mesh;
+  const float c = static_cast<float>(std::cos(angle)), s = static_cast<float>(std::sin(angle));
+  mesh.points = {{0, 0, 0}, {0, 1, 0}, {c, 0.5f, s}, {-c, 0.5f, s}};
+  mesh.addFace({0, 2, 1});
+  mesh.addFace({0, 1, 3});
+  return mesh;
+}
+
+}  // namespace grabcut3d::testing
