@@ -1,6 +1,4 @@
 include(grabcut3dModule)
 add_subdirectory(core)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/synthetic/CMakeLists.txt)
-  add_subdirectory(synthetic)
-endif()
+add_subdirectory(synthetic)
 add_subdirectory(evaluation)

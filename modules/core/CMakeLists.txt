@@ -3,6 +3,7 @@
 grabcut3d_add_module(core
   SOURCES
     src/box_prompt.cpp
+    src/component_filter.cpp
     src/data_term.cpp
     src/edge_weights.cpp
     src/grabcut3d_mesh.cpp

@@ -25,7 +25,7 @@ expect_exit 0 "--prompt" "$cli" segment --help
 expect_exit 0 "--faces" "$cli" generate --help
 expect_exit 2 "unknown command" "$cli" frobnicate
 
-expect_exit 0 "written to" "$cli" generate --out "$work/scene" --faces 30000 --objects 4 --seed 7
+expect_exit 0 "written to" "$cli" generate --out "$work/scene" --faces 60000 --objects 4 --seed 2
 faces=$(wc -l < "$work/scene/scene.truth.txt")
 for k in 1 2 3 4; do
   expect_exit 0 "IoU against the ground truth" "$cli" segment --mesh "$work/scene/scene.ply" \

@@ -8,4 +8,4 @@ grabcut3d_add_test(test_core
     test_max_flow.cpp
     test_mesh_graph.cpp
     test_segmentation.cpp
-  LIBS grabcut3d::core grabcut3d::synthetic ${VTK_LIBRARIES})
+  LIBS grabcut3d::core grabcut3d::synthetic grabcut3d::evaluation ${VTK_LIBRARIES})

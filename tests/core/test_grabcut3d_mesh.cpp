@@ -55,11 +55,32 @@ TEST_P(SyntheticScenes, EveryObjectFromItsLooseBoxReachesIou95) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Generated, SyntheticScenes,
-    ::testing::Values(SyntheticSceneSpec{30000, 4, 0.0, true, 1},
-                      SyntheticSceneSpec{30000, 4, 0.0, false, 2},
-                      SyntheticSceneSpec{60000, 5, 0.1, true, 3}));
+// The test scenes: two sizes, two layouts (seed 2 with the back wall, seed 4 without), without
+// and with vertex noise. The parameters were chosen on other seeds (1, 3, 5: docs/parameters.md).
+std::vector<SyntheticSceneSpec> testScenes() {
+  std::vector<SyntheticSceneSpec> specs;
+  for (std::int64_t faces : {60000, 150000}) {
+    for (std::uint32_t seed : {2u, 4u}) {
+      for (double noise : {0.0, 0.1}) {
+        SyntheticSceneSpec spec;
+        spec.target_faces = faces;
+        spec.seed = seed;
+        spec.back_wall = seed == 2;
+        spec.noise = noise;
+        specs.push_back(spec);
+      }
+    }
+  }
+  return specs;
+}
+
+INSTANTIATE_TEST_SUITE_P(Generated, SyntheticScenes, ::testing::ValuesIn(testScenes()),
+                         [](const ::testing::TestParamInfo<SyntheticSceneSpec>& info) {
+                           const SyntheticSceneSpec& spec = info.param;
+                           return std::to_string(spec.target_faces) + "faces_seed" +
+                                  std::to_string(spec.seed) + "_noise" +
+                                  std::to_string(int(spec.noise * 10));
+                         });
 
 TEST(GrabCut3DMesh, GraphIsBuiltOnceAndBothOutputsAgree) {
   const SyntheticScene scene = generateSyntheticScene(SyntheticSceneSpec{20000, 3, 0.0, true, 4});

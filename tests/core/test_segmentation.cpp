@@ -36,6 +36,7 @@ void expectMinimumEnergy(double hard_background_cost) {
     Parameters parameters;
     parameters.max_iterations = 1;
     parameters.hard_background_cost = hard_background_cost;
+    parameters.keep_largest_component = false;  // the bare minimum cut
     parameters.gamma = 0.5 + trial % 5;  // vary the balance so both terms matter
     const GrabCutSolver solver(graph, parameters);
     const SegmentationResult result = solver.segment(foreground);
@@ -76,12 +77,13 @@ TEST(Segmentation, RefinementStopsWhenLabelsSettleOrAtTheCap) {
     EXPECT_LE(result.iterations, parameters.max_iterations);
     EXPECT_EQ(result.energy_per_iteration.size(), static_cast<std::size_t>(result.iterations));
     if (result.iterations < parameters.max_iterations) EXPECT_TRUE(result.converged);
-    if (result.converged) {
-      // Settled: one more round from the result leaves it as it is.
-      Parameters once = parameters;
-      once.max_iterations = 1;
-      const SegmentationResult again = GrabCutSolver(graph, once).segment(result.labels);
-      EXPECT_EQ(again.labels, result.labels);
+    if (result.converged && result.iterations > 1) {
+      // Settled: the last solve changed nothing, so one iteration fewer gives the same labels.
+      Parameters fewer = parameters;
+      fewer.max_iterations = result.iterations - 1;
+      const SegmentationResult capped = GrabCutSolver(graph, fewer).segment(foreground);
+      EXPECT_FALSE(capped.converged);
+      EXPECT_EQ(capped.labels, result.labels);
     }
     // Foreground only shrinks: F_{t+1} is a subset of F_t.
     for (int i = 0; i < 200; ++i) {

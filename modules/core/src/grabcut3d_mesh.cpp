@@ -53,6 +53,9 @@ std::shared_ptr<const SurfaceGraph> GrabCut3DMesh::getGraph() {
 }
 
 void GrabCut3DMesh::initCompute() {
+  if (!graph_ && !mesh_ && !polydata_) {
+    throw Error("GrabCut3DMesh: no input; call setInputMesh first");
+  }
   if (boxes_.empty()) throw Error("GrabCut3DMesh: no boxes; call setBoxes with at least one box");
   for (std::size_t b = 0; b < boxes_.size(); ++b) validateBoxPrompt(boxes_[b], b);
   validateParameters(parameters_);

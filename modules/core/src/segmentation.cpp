@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "grabcut3d/component_filter.h"
 #include "grabcut3d/error.h"
 #include "grabcut3d/max_flow.h"
 
@@ -146,7 +147,7 @@ SegmentationResult GrabCutSolver::segment(const std::vector<std::uint8_t>& initi
   FlowNetwork network(graph, result.weights, initial_foreground, parameters_);
   result.timings.emplace_back("graph_build", watch.lap());
 
-  double data_seconds = 0.0, flow_seconds = 0.0;
+  double data_seconds = 0.0, flow_seconds = 0.0, filter_seconds = 0.0;
   std::vector<std::uint8_t> foreground = initial_foreground;
   while (result.iterations < parameters_.max_iterations) {
     const DataTerm data = computeDataTerm(graph, result.weights, foreground, parameters_);
@@ -155,6 +156,8 @@ SegmentationResult GrabCutSolver::segment(const std::vector<std::uint8_t>& initi
     network.solve();
     std::vector<std::uint8_t> labels = network.labels();
     flow_seconds += watch.lap();
+    if (parameters_.keep_largest_component) labels = keepLargestComponent(graph, labels);
+    filter_seconds += watch.lap();
     ++result.iterations;
     result.energy = segmentationEnergy(graph, result.weights, data, foreground, labels, parameters_);
     result.energy_per_iteration.push_back(result.energy);
@@ -164,6 +167,7 @@ SegmentationResult GrabCutSolver::segment(const std::vector<std::uint8_t>& initi
   }
   result.timings.emplace_back("data_term", data_seconds);
   result.timings.emplace_back("max_flow", flow_seconds);
+  result.timings.emplace_back("component_filter", filter_seconds);
   result.labels = std::move(foreground);
   result.object_nodes = countSet(result.labels);
   return result;

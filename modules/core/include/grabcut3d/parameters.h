@@ -15,9 +15,10 @@ struct Parameters {
   /// d_theta = mu * (1 - cos theta): mu on convex and on concave edges (minima rule).
   double mu_convex = 0.1;
   double mu_concave = 1.0;
-  /// Smoothness V = exp(-D / sigma_v). D is normalised to a mean of about 1, so sigma_v = 1
-  /// keeps a typical edge strongly linked (e^-1 * gamma ~ 55, far above one face's data cost)
-  /// and lets the cut through only where D is several times the mean: creases.
+  /// Smoothness V = exp(-D / sigma_v). D has a mean near 1 by construction: sigma_v = 1 keeps a
+  /// typical link strong (gamma * e^-1 ~ 55, far above one face's data cost) and lets the cut
+  /// through where D is several times the mean: creases. Larger values fail on noisy meshes,
+  /// whose creases stand only a few means above the noise; docs/parameters.md has the sweep.
   double sigma_v = 1.0;
   /// Data term 1 - exp(-G / sigma_u) with G = g / <g> of mean 1: sigma_u = 1 gives a face at
   /// the mean path distance from the background a cost of 0.63.
@@ -29,6 +30,9 @@ struct Parameters {
   /// Cap on graph-cut solves in the iterative refinement (the loop also stops as soon as the
   /// labels no longer change).
   int max_iterations = 10;
+  /// After each cut, keep only the object's connected part of largest area (see
+  /// component_filter.h). Not in the paper: false gives the paper's method exactly.
+  bool keep_largest_component = true;
 };
 
 /// Throws grabcut3d::Error naming the first parameter out of its range.

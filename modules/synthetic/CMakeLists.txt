@@ -1,0 +1,1 @@
+grabcut3d_add_module(synthetic SOURCES src/synthetic_scene.cpp PUBLIC_DEPENDS grabcut3d::core PRIVATE_DEPENDS VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore)
