@@ -1,7 +1,7 @@
 # Application tests: the CLI run as a user runs it, and the installed CMake package used by a
 # consumer project.
 if(GRABCUT3D_BUILD_APPS)
-  add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TARGET_FILE:grabcut3d>)
+  add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TARGET_FILE:grabcut3d> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli PROPERTIES TIMEOUT 300)
 endif()
 add_test(NAME package_consumer

@@ -4,6 +4,7 @@
 # message naming the file, nothing half-written).
 set -uo pipefail
 cli=$1
+source_dir=$2
 work=$(mktemp -d /tmp/grabcut3d_cli_XXXXXX)
 trap 'rm -rf "$work"' EXIT
 failures=0
@@ -44,6 +45,12 @@ done
 "$cli" segment --mesh "$work/scene/scene.ply" --prompt "$work/scene/object_1.prompt.json" \
   --labels "$work/again.txt" > /dev/null || fail "second run failed"
 cmp -s "$work/again.txt" "$work/labels_1.txt" || fail "labels differ between two runs"
+
+# The bundled demo scene is what the generator makes from the spec in its manifest.
+expect_exit 0 "written to" "$cli" generate --out "$work/demo" --faces 40000 --seed 5 --noise 0.1
+for file in scene.ply scene.truth.txt object_1.prompt.json; do
+  cmp -s "$work/demo/$file" "$source_dir/datasets/demo/$file" || fail "datasets/demo/$file differs from the generator's output"
+done
 
 # Bad input: exit 2, the file named, no output written, an existing output kept.
 echo "keep" > "$work/keep.txt"

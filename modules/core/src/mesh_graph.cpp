@@ -128,9 +128,13 @@ SurfaceGraph buildFaceGraph(const MeshArrays& mesh, MeshTopologyReport* report) 
   std::vector<std::uint8_t> manifold_same_direction;
   for (std::size_t v = 0; v < num_points; ++v) {
     const auto first = sides.begin() + bucket[v], last = sides.begin() + bucket[v + 1];
-    std::stable_sort(first, last, [](const HalfEdge& x, const HalfEdge& y) {
-      return x.other_vertex < y.other_vertex;
-    });
+    // Buckets hold a vertex's few sides: an insertion sort, stable so faces stay in order.
+    for (auto i = first; i != last; ++i) {
+      const HalfEdge side = *i;
+      auto j = i;
+      for (; j != first && (j - 1)->other_vertex > side.other_vertex; --j) *j = *(j - 1);
+      *j = side;
+    }
     for (auto group = first; group != last;) {
       auto group_end = group;
       while (group_end != last && group_end->other_vertex == group->other_vertex) ++group_end;
