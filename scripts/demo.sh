@@ -3,7 +3,7 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/setup.sh"
-"$root/scripts/build.sh"
+"$root/scripts/build.sh" grabcut3d
 build=${GRABCUT3D_BUILD_DIR:-$root/build}
 out=${GRABCUT3D_DEMO_OUT:-$root/out/demo}
 mkdir -p "$out"

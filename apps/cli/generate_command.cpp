@@ -27,16 +27,16 @@ int runGenerate(const std::vector<std::string>& arguments) {
       "Writes DIR/scene.ply (binary PLY), DIR/scene.truth.txt (per face: 0 support, k object k),\n"
       "DIR/object_K.prompt.json (a loose box per object), DIR/object_K.tight.prompt.json and\n"
       "DIR/scene.json (what was generated). The same options give the same files.\n\noptions");
-  options.add_options()
-      ("help,h", "show this help")
-      ("out", po::value(&folder)->required(), "output folder (created if missing)")
-      ("faces", po::value(&spec.target_faces)->default_value(spec.target_faces), "target face count")
-      ("objects", po::value(&spec.num_objects)->default_value(spec.num_objects), "objects on the support")
-      ("noise", po::value(&spec.noise)->default_value(spec.noise), "vertex noise, in voxels")
-      ("seed", po::value(&spec.seed)->default_value(spec.seed), "random seed")
-      ("box-margin", po::value(&spec.box_margin)->default_value(spec.box_margin),
-       "loose box enlargement per side, as a fraction of the object's projection")
-      ("no-wall", po::bool_switch(&no_wall), "no back wall");
+  options.add_options()("help,h", "show this help")("out", po::value(&folder)->required(),
+                                                    "output folder (created if missing)")(
+      "faces", po::value(&spec.target_faces)->default_value(spec.target_faces),
+      "target face count")("objects", po::value(&spec.num_objects)->default_value(spec.num_objects),
+                           "objects on the support")(
+      "noise", po::value(&spec.noise)->default_value(spec.noise), "vertex noise, in voxels")(
+      "seed", po::value(&spec.seed)->default_value(spec.seed), "random seed")(
+      "box-margin", po::value(&spec.box_margin)->default_value(spec.box_margin),
+      "loose box enlargement per side, as a fraction of the object's projection")(
+      "no-wall", po::bool_switch(&no_wall), "no back wall");
   po::variables_map values;
   po::store(po::command_line_parser(arguments).options(options).run(), values);
   if (values.count("help")) {
@@ -71,12 +71,12 @@ int runGenerate(const std::vector<std::string>& arguments) {
     writePrompt(stem + ".tight.prompt.json", {object.tight_box});
     std::int64_t faces = 0;
     for (std::int32_t label : scene.face_labels) faces += label == object.label;
-    manifest["objects"].push_back({{"label", object.label},
-                                   {"shape", object.shape},
-                                   {"faces", faces},
-                                   {"prompt", "object_" + std::to_string(object.label) + ".prompt.json"},
-                                   {"tight_prompt",
-                                    "object_" + std::to_string(object.label) + ".tight.prompt.json"}});
+    manifest["objects"].push_back(
+        {{"label", object.label},
+         {"shape", object.shape},
+         {"faces", faces},
+         {"prompt", "object_" + std::to_string(object.label) + ".prompt.json"},
+         {"tight_prompt", "object_" + std::to_string(object.label) + ".tight.prompt.json"}});
   }
   writeTextFileAtomically(folder + "/scene.json", manifest.dump(2) + "\n");
   std::cout << "scene: " << scene.mesh.numFaces() << " faces, " << scene.objects.size()

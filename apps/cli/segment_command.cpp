@@ -36,20 +36,22 @@ int runSegment(const std::vector<std::string>& arguments) {
       "[--output OBJECT.ply] [--report REPORT.json]\n\n"
       "Segments SCENE (.ply, .obj, .stl, .vtk, .vtp) with the boxes of PROMPT.json and writes\n"
       "one line per face (1 object, 0 rest). Files are written whole or not at all.\n\noptions");
-  options.add_options()
-      ("help,h", "show this help")
-      ("mesh", po::value(&mesh_path)->required(), "scene mesh")
-      ("prompt", po::value(&prompt_path)->required(), "prompt JSON with one or more boxes")
-      ("labels", po::value(&labels_path)->required(), "output: one 0/1 line per face")
-      ("output", po::value(&output_path), "output: the object as a binary PLY mesh")
-      ("report", po::value(&report_path), "output: JSON report (counts, energy, timings)")
-      ("truth", po::value(&truth_path), "per-face ground-truth ids: print the IoU")
-      ("object", po::value(&truth_object)->default_value(1), "the id of the object in --truth")
-      ("gamma", po::value(&parameters.gamma)->default_value(parameters.gamma), "smoothness weight")
-      ("sigma-v", po::value(&parameters.sigma_v)->default_value(parameters.sigma_v), "smoothness scale")
-      ("sigma-u", po::value(&parameters.sigma_u)->default_value(parameters.sigma_u), "data term scale")
-      ("max-iterations", po::value(&parameters.max_iterations)->default_value(parameters.max_iterations),
-       "cap on refinement iterations");
+  options.add_options()("help,h", "show this help")("mesh", po::value(&mesh_path)->required(),
+                                                    "scene mesh")(
+      "prompt", po::value(&prompt_path)->required(), "prompt JSON with one or more boxes")(
+      "labels", po::value(&labels_path)->required(), "output: one 0/1 line per face")(
+      "output", po::value(&output_path), "output: the object as a binary PLY mesh")(
+      "report", po::value(&report_path), "output: JSON report (counts, energy, timings)")(
+      "truth", po::value(&truth_path), "per-face ground-truth ids: print the IoU")(
+      "object", po::value(&truth_object)->default_value(1), "the id of the object in --truth")(
+      "gamma", po::value(&parameters.gamma)->default_value(parameters.gamma), "smoothness weight")(
+      "sigma-v", po::value(&parameters.sigma_v)->default_value(parameters.sigma_v),
+      "smoothness scale")("sigma-u",
+                          po::value(&parameters.sigma_u)->default_value(parameters.sigma_u),
+                          "data term scale")(
+      "max-iterations",
+      po::value(&parameters.max_iterations)->default_value(parameters.max_iterations),
+      "cap on refinement iterations");
   po::variables_map values;
   po::store(po::command_line_parser(arguments).options(options).run(), values);
   if (values.count("help")) {
@@ -87,21 +89,20 @@ int runSegment(const std::vector<std::string>& arguments) {
                 " lies inside the box(es): nothing to segment");
   }
 
-  nlohmann::json report = {
-      {"mesh", mesh_path},
-      {"prompt", prompt_path},
-      {"faces", num_faces},
-      {"boxes", boxes.size()},
-      {"faces_in_boxes", result.initial_foreground},
-      {"object_faces", result.object_nodes},
-      {"iterations", result.iterations},
-      {"converged", result.converged},
-      {"energy", result.energy},
-      {"energy_per_iteration", result.energy_per_iteration},
-      {"normalisers",
-       {{"mean_geodesic", result.weights.mean_geodesic},
-        {"mean_angular", result.weights.mean_angular},
-        {"links", result.weights.normalising_links}}}};
+  nlohmann::json report = {{"mesh", mesh_path},
+                           {"prompt", prompt_path},
+                           {"faces", num_faces},
+                           {"boxes", boxes.size()},
+                           {"faces_in_boxes", result.initial_foreground},
+                           {"object_faces", result.object_nodes},
+                           {"iterations", result.iterations},
+                           {"converged", result.converged},
+                           {"energy", result.energy},
+                           {"energy_per_iteration", result.energy_per_iteration},
+                           {"normalisers",
+                            {{"mean_geodesic", result.weights.mean_geodesic},
+                             {"mean_angular", result.weights.mean_angular},
+                             {"links", result.weights.normalising_links}}}};
   const MeshTopologyReport& topology = grabcut.getTopologyReport();
   report["topology"] = {{"manifold_edges", topology.manifold_edges},
                         {"boundary_edges", topology.boundary_edges},

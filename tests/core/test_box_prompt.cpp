@@ -68,10 +68,9 @@ TEST(BoxPrompt, SeveralBoxesIntersect) {
   const BoxPrompt front = centredBox();
   BoxPrompt side = front;  // the same camera, a rectangle that keeps only u >= 350
   side.rect.u_min = 350;
-  const std::vector<Eigen::Vector3d> points = {
-      {0.1, 0.0, 2.0},     // u = 345.75: in front only
-      {0.2, 0.0, 2.0},     // u = 372: in both
-      {0.2, 0.0, -2.0}};   // behind: in neither
+  const std::vector<Eigen::Vector3d> points = {{0.1, 0.0, 2.0},    // u = 345.75: in front only
+                                               {0.2, 0.0, 2.0},    // u = 372: in both
+                                               {0.2, 0.0, -2.0}};  // behind: in neither
   EXPECT_EQ(insideAllFrusta(points, {front}), (std::vector<std::uint8_t>{1, 1, 0}));
   EXPECT_EQ(insideAllFrusta(points, {front, side}), (std::vector<std::uint8_t>{0, 1, 0}));
   EXPECT_THROW(insideAllFrusta(points, {}), Error);

@@ -16,8 +16,8 @@ TEST(EdgeWeights, ValleyIsConcaveAndRidgeIsConvex) {
   const double angle = 0.4;
   const SurfaceGraph valley = buildFaceGraph(testing::hinge(angle));
   const SurfaceGraph ridge = buildFaceGraph(testing::hinge(-angle));
-  EXPECT_FALSE(isConvexLink(valley.normals[0], valley.positions[0], valley.normals[1],
-                            valley.positions[1]));
+  EXPECT_FALSE(
+      isConvexLink(valley.normals[0], valley.positions[0], valley.normals[1], valley.positions[1]));
   EXPECT_TRUE(
       isConvexLink(ridge.normals[0], ridge.positions[0], ridge.normals[1], ridge.positions[1]));
   // The normals meet at 2 * angle: d_theta = mu (1 - cos(2 angle)).
@@ -33,16 +33,18 @@ TEST(EdgeWeights, ValleyIsConcaveAndRidgeIsConvex) {
 
 TEST(EdgeWeights, ConvexityIsSymmetricAndCoplanarIsFree) {
   const SurfaceGraph ridge = buildFaceGraph(testing::hinge(-0.3));
-  EXPECT_EQ(isConvexLink(ridge.normals[0], ridge.positions[0], ridge.normals[1], ridge.positions[1]),
-            isConvexLink(ridge.normals[1], ridge.positions[1], ridge.normals[0], ridge.positions[0]));
+  EXPECT_EQ(
+      isConvexLink(ridge.normals[0], ridge.positions[0], ridge.normals[1], ridge.positions[1]),
+      isConvexLink(ridge.normals[1], ridge.positions[1], ridge.normals[0], ridge.positions[0]));
   const SurfaceGraph flat = buildFaceGraph(testing::hinge(0.0));
   EXPECT_DOUBLE_EQ(angularDistance(flat.normals[0], flat.positions[0], flat.normals[1],
                                    flat.positions[1], Parameters{}),
                    0.0);
   // A degenerate face (zero normal) carries no crease.
-  EXPECT_DOUBLE_EQ(angularDistance(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
-                                   Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX(), Parameters{}),
-                   0.0);
+  EXPECT_DOUBLE_EQ(
+      angularDistance(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(),
+                      Eigen::Vector3d::UnitX(), Parameters{}),
+      0.0);
 }
 
 TEST(EdgeWeights, DistanceCombinesTheNormalisedTerms) {
@@ -74,8 +76,8 @@ TEST(EdgeWeights, DistanceCombinesTheNormalisedTerms) {
   for (std::int32_t i = 0; i < graph.numNodes(); ++i) {
     for (std::int64_t k = graph.offsets[i]; k < graph.offsets[i + 1]; ++k) {
       const std::int32_t j = graph.neighbors[k];
-      const double angular = angularDistance(graph.normals[i], graph.positions[i],
-                                             graph.normals[j], graph.positions[j], parameters);
+      const double angular = angularDistance(graph.normals[i], graph.positions[i], graph.normals[j],
+                                             graph.positions[j], parameters);
       const double expected = parameters.alpha * graph.geodesic[k] / weights.mean_geodesic +
                               (1 - parameters.alpha) * angular / weights.mean_angular;
       EXPECT_NEAR(weights.distance[k], expected, 1e-9);

@@ -128,7 +128,8 @@ TEST(GrabCut3DMesh, TwoViewsIntersect) {
   grabcut.setBoxes({target.loose_box});
   grabcut.segment(faces);
   const std::int64_t one_box_region = grabcut.getResult().initial_foreground;
-  const double one_box = scoreBinary(grabcut.getResult().labels, objectMask(scene, target.label)).iou();
+  const double one_box =
+      scoreBinary(grabcut.getResult().labels, objectMask(scene, target.label)).iou();
   grabcut.setBoxes({target.loose_box, wide});
   grabcut.segment(faces);
   EXPECT_LE(grabcut.getResult().initial_foreground, one_box_region);
@@ -137,8 +138,8 @@ TEST(GrabCut3DMesh, TwoViewsIntersect) {
   // Boxes around two different objects: the intersection holds neither.
   grabcut.setBoxes({scene.objects[0].tight_box, scene.objects[2].tight_box});
   grabcut.segment(faces);
-  EXPECT_LT(grabcut.getResult().object_nodes, 0.5 * std::count(scene.face_labels.begin(),
-                                                               scene.face_labels.end(), 1));
+  EXPECT_LT(grabcut.getResult().object_nodes,
+            0.5 * std::count(scene.face_labels.begin(), scene.face_labels.end(), 1));
 }
 
 }  // namespace

@@ -95,9 +95,9 @@ TEST(PromptIo, BadPromptsAreNamed) {
   std::string text = kPrompt;
   expectPromptError(std::string(text).replace(text.find("\"fx\":525.0"), 10, "\"fx\":\"a\""),
                     "boxes[0].camera.fx: expected a number");
-  expectPromptError(std::string(text).replace(text.find("\"rect\":[10,20,30,40]"), 20,
-                                              "\"rect\":[10,20,30]"),
-                    "boxes[1].rect: expected an array of 4 numbers");
+  expectPromptError(
+      std::string(text).replace(text.find("\"rect\":[10,20,30,40]"), 20, "\"rect\":[10,20,30]"),
+      "boxes[1].rect: expected an array of 4 numbers");
   expectPromptError(std::string(text).replace(text.find("\"fx\":300"), 8, "\"fx\":-1"), "box 1");
   expectPromptError(std::string(text).replace(text.find("\"width\":640,"), 12, ""),
                     "boxes[0].camera: missing field \"width\"");

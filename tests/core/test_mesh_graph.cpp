@@ -208,7 +208,8 @@ TEST(MeshGraph, PclMeshRoundTripKeepsTheGraph) {
   EXPECT_EQ(back.face_vertices, arrays.face_vertices);
   EXPECT_EQ(back.face_offsets, arrays.face_offsets);
   ASSERT_EQ(back.points.size(), arrays.points.size());
-  for (std::size_t i = 0; i < arrays.points.size(); ++i) EXPECT_EQ(back.points[i], arrays.points[i]);
+  for (std::size_t i = 0; i < arrays.points.size(); ++i)
+    EXPECT_EQ(back.points[i], arrays.points[i]);
   const MeshArrays via_vtk = meshArraysFromPolyData(polyDataFromPolygonMesh(mesh));
   EXPECT_EQ(via_vtk.face_vertices, arrays.face_vertices);
 }

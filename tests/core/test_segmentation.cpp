@@ -37,7 +37,7 @@ void expectMinimumEnergy(double hard_background_cost) {
     parameters.max_iterations = 1;
     parameters.hard_background_cost = hard_background_cost;
     parameters.keep_largest_component = false;  // the bare minimum cut
-    parameters.gamma = 0.5 + trial % 5;  // vary the balance so both terms matter
+    parameters.gamma = 0.5 + trial % 5;         // vary the balance so both terms matter
     const GrabCutSolver solver(graph, parameters);
     const SegmentationResult result = solver.segment(foreground);
     const DataTerm data = computeDataTerm(*graph, result.weights, foreground, parameters);
@@ -51,7 +51,9 @@ TEST(Segmentation, OneCutHasTheMinimumEnergyWithHardBackground) {
   expectMinimumEnergy(std::numeric_limits<double>::infinity());
 }
 
-TEST(Segmentation, OneCutHasTheMinimumEnergyWithFiniteK) { expectMinimumEnergy(3.0); }
+TEST(Segmentation, OneCutHasTheMinimumEnergyWithFiniteK) {
+  expectMinimumEnergy(3.0);
+}
 
 TEST(Segmentation, HardBackgroundNeverBecomesObject) {
   std::mt19937 random(9);

@@ -16,7 +16,8 @@ inline SurfaceGraph randomGraph(int n, double degree, std::mt19937& random) {
   std::normal_distribution<double> gauss;
   for (int i = 0; i < n; ++i) {
     graph.positions.emplace_back(gauss(random), gauss(random), gauss(random));
-    graph.normals.push_back(Eigen::Vector3d(gauss(random), gauss(random), gauss(random)).normalized());
+    graph.normals.push_back(
+        Eigen::Vector3d(gauss(random), gauss(random), gauss(random)).normalized());
     graph.areas.push_back(1.0);
   }
   LinkList links;

@@ -61,8 +61,9 @@ DataTerm computeDataTerm(const SurfaceGraph& graph, const EdgeWeights& weights,
     if (!foreground[i]) continue;
     const double g = term.path_distance[i];
     // With <g> = 0 every reachable face sits on B itself: no evidence for the foreground.
-    const double normalised =
-        g == kInfinity ? kInfinity : (term.mean_path_distance > 0 ? g / term.mean_path_distance : 0);
+    const double normalised = g == kInfinity
+                                  ? kInfinity
+                                  : (term.mean_path_distance > 0 ? g / term.mean_path_distance : 0);
     term.background_cost[i] = 1.0 - std::exp(-normalised / parameters.sigma_u);
   }
   return term;

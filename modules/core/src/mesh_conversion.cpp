@@ -49,8 +49,8 @@ MeshArrays meshArraysFromPolygonMesh(const pcl::PolygonMesh& mesh) {
   const std::size_t num_points = static_cast<std::size_t>(cloud.width) * cloud.height;
   if (num_points > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()) ||
       cloud.data.size() < num_points * cloud.point_step) {
-    throw Error("mesh: the vertex cloud's data is shorter than its " +
-                std::to_string(num_points) + " points");
+    throw Error("mesh: the vertex cloud's data is shorter than its " + std::to_string(num_points) +
+                " points");
   }
   MeshArrays arrays;
   arrays.points.resize(num_points);
@@ -95,7 +95,8 @@ MeshArrays meshArraysFromPolyData(vtkPolyData* polydata) {
   vtkIdType size = 0;
   const vtkIdType* ids = nullptr;
   for (polys->InitTraversal(); polys->GetNextCell(size, ids);) {
-    for (vtkIdType k = 0; k < size; ++k) arrays.face_vertices.push_back(static_cast<std::int32_t>(ids[k]));
+    for (vtkIdType k = 0; k < size; ++k)
+      arrays.face_vertices.push_back(static_cast<std::int32_t>(ids[k]));
     arrays.face_offsets.push_back(static_cast<std::int64_t>(arrays.face_vertices.size()));
   }
   return arrays;
@@ -136,8 +137,7 @@ vtkSmartPointer<vtkPolyData> polyDataFromPolygonMesh(const pcl::PolygonMesh& mes
   return polydata;
 }
 
-pcl::PolygonMesh extractFaces(const pcl::PolygonMesh& mesh,
-                              const std::vector<std::uint8_t>& keep) {
+pcl::PolygonMesh extractFaces(const pcl::PolygonMesh& mesh, const std::vector<std::uint8_t>& keep) {
   if (keep.size() != mesh.polygons.size()) {
     throw Error("extract faces: " + std::to_string(keep.size()) + " labels for " +
                 std::to_string(mesh.polygons.size()) + " faces");
@@ -153,7 +153,8 @@ pcl::PolygonMesh extractFaces(const pcl::PolygonMesh& mesh,
     pcl::Vertices polygon;
     polygon.vertices.reserve(mesh.polygons[f].vertices.size());
     for (std::uint32_t v : mesh.polygons[f].vertices) {
-      if (v >= num_points) throw Error("extract faces: face " + std::to_string(f) + " is out of range");
+      if (v >= num_points)
+        throw Error("extract faces: face " + std::to_string(f) + " is out of range");
       if (new_index[v] == kUnused) new_index[v] = used++;
       polygon.vertices.push_back(new_index[v]);
     }

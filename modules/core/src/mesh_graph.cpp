@@ -109,7 +109,8 @@ SurfaceGraph buildFaceGraph(const MeshArrays& mesh, MeshTopologyReport* report) 
       }
     }
   };
-  for_each_side([&](std::int32_t a, std::int32_t b, std::int32_t) { ++bucket[std::min(a, b) + 1]; });
+  for_each_side(
+      [&](std::int32_t a, std::int32_t b, std::int32_t) { ++bucket[std::min(a, b) + 1]; });
   for (std::size_t v = 0; v < num_points; ++v) bucket[v + 1] += bucket[v];
   std::vector<HalfEdge> sides(static_cast<std::size_t>(bucket.back()));
   {

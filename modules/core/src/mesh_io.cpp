@@ -83,7 +83,8 @@ void requireReadableFile(const std::string& path) {
   }
   if (S_ISDIR(info.st_mode)) throw Error(path + ": is a directory, expected a file");
   if (!S_ISREG(info.st_mode)) throw Error(path + ": is not a regular file");
-  if (::access(path.c_str(), R_OK) != 0) throw Error(path + ": cannot be read (" + std::strerror(errno) + ")");
+  if (::access(path.c_str(), R_OK) != 0)
+    throw Error(path + ": cannot be read (" + std::strerror(errno) + ")");
 }
 
 void writeFileAtomically(const std::string& path,
@@ -96,8 +97,7 @@ void writeFileAtomically(const std::string& path,
   if (::stat(path.c_str(), &info) == 0 && S_ISDIR(info.st_mode)) {
     throw Error(path + ": is a directory, expected a file path to write");
   }
-  const std::string temporary =
-      path + ".tmp-" + std::to_string(::getpid()) + lowerExtension(path);
+  const std::string temporary = path + ".tmp-" + std::to_string(::getpid()) + lowerExtension(path);
   try {
     write(temporary);
   } catch (...) {
@@ -142,7 +142,8 @@ pcl::PolygonMesh loadMesh(const std::string& path) {
     if (!polydata) throw Error(path + ": holds no polydata");
     pcl::io::vtk2mesh(polydata, mesh);
   }
-  if (mesh.polygons.empty()) throw Error(path + ": has no faces (a mesh with polygons is expected)");
+  if (mesh.polygons.empty())
+    throw Error(path + ": has no faces (a mesh with polygons is expected)");
   return mesh;
 }
 
@@ -187,7 +188,8 @@ std::vector<std::int32_t> readLabels(const std::string& path, std::int64_t expec
     std::istringstream fields(line);
     long long value;
     std::string rest;
-    if (!(fields >> value) || (fields >> rest) || value < std::numeric_limits<std::int32_t>::min() ||
+    if (!(fields >> value) || (fields >> rest) ||
+        value < std::numeric_limits<std::int32_t>::min() ||
         value > std::numeric_limits<std::int32_t>::max()) {
       throw Error(path + ":" + std::to_string(number) + ": expected one integer label, got '" +
                   line + "'");

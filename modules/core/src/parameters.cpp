@@ -10,8 +10,8 @@ namespace grabcut3d {
 void validateParameters(const Parameters& p) {
   auto require = [](bool ok, const char* name, double value, const char* expected) {
     if (!ok) {
-      throw Error(std::string("parameter ") + name + " = " + std::to_string(value) +
-                  ": expected " + expected);
+      throw Error(std::string("parameter ") + name + " = " + std::to_string(value) + ": expected " +
+                  expected);
     }
   };
   require(std::isfinite(p.gamma) && p.gamma >= 0.0, "gamma", p.gamma, "a finite value >= 0");
@@ -20,14 +20,12 @@ void validateParameters(const Parameters& p) {
           "a finite value >= 0");
   require(std::isfinite(p.mu_concave) && p.mu_concave >= 0.0, "mu_concave", p.mu_concave,
           "a finite value >= 0");
-  require(std::isfinite(p.sigma_v) && p.sigma_v > 0.0, "sigma_v", p.sigma_v,
-          "a finite value > 0");
-  require(std::isfinite(p.sigma_u) && p.sigma_u > 0.0, "sigma_u", p.sigma_u,
-          "a finite value > 0");
+  require(std::isfinite(p.sigma_v) && p.sigma_v > 0.0, "sigma_v", p.sigma_v, "a finite value > 0");
+  require(std::isfinite(p.sigma_u) && p.sigma_u > 0.0, "sigma_u", p.sigma_u, "a finite value > 0");
   require(p.hard_background_cost > 0.0, "hard_background_cost", p.hard_background_cost,
           "a value > 0 (infinity for hard constraints)");
-  require(p.max_iterations >= 1 && p.max_iterations <= 1000, "max_iterations",
-          p.max_iterations, "an integer in [1, 1000]");
+  require(p.max_iterations >= 1 && p.max_iterations <= 1000, "max_iterations", p.max_iterations,
+          "an integer in [1, 1000]");
 }
 
 }  // namespace grabcut3d

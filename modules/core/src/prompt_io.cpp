@@ -40,7 +40,8 @@ class PromptParser {
     return static_cast<int>(x);
   }
 
-  std::vector<double> numbers(const json& value, const std::string& where, std::size_t count) const {
+  std::vector<double> numbers(const json& value, const std::string& where,
+                              std::size_t count) const {
     if (!value.is_array() || value.size() != count) {
       fail(where, "expected an array of " + std::to_string(count) + " numbers");
     }
@@ -61,7 +62,8 @@ class PromptParser {
     camera.cy = number(member(value, where, "cy"), where + ".cy");
     const std::string matrix_where = where + ".world_to_camera";
     const json& matrix = member(value, where, "world_to_camera");
-    if (!matrix.is_array() || matrix.size() != 4) fail(matrix_where, "expected 4 rows of 4 numbers");
+    if (!matrix.is_array() || matrix.size() != 4)
+      fail(matrix_where, "expected 4 rows of 4 numbers");
     for (int r = 0; r < 4; ++r) {
       const auto row = numbers(matrix[r], matrix_where + "[" + std::to_string(r) + "]", 4);
       for (int c = 0; c < 4; ++c) camera.world_to_camera(r, c) = row[c];

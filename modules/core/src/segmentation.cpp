@@ -133,7 +133,8 @@ SegmentationResult GrabCutSolver::segment(const std::vector<BoxPrompt>& boxes) c
   return result;
 }
 
-SegmentationResult GrabCutSolver::segment(const std::vector<std::uint8_t>& initial_foreground) const {
+SegmentationResult GrabCutSolver::segment(
+    const std::vector<std::uint8_t>& initial_foreground) const {
   const SurfaceGraph& graph = *graph_;
   if (initial_foreground.size() != static_cast<std::size_t>(graph.numNodes())) {
     throw Error("segment: the initial foreground has " + std::to_string(initial_foreground.size()) +
@@ -159,7 +160,8 @@ SegmentationResult GrabCutSolver::segment(const std::vector<std::uint8_t>& initi
     if (parameters_.keep_largest_component) labels = keepLargestComponent(graph, labels);
     filter_seconds += watch.lap();
     ++result.iterations;
-    result.energy = segmentationEnergy(graph, result.weights, data, foreground, labels, parameters_);
+    result.energy =
+        segmentationEnergy(graph, result.weights, data, foreground, labels, parameters_);
     result.energy_per_iteration.push_back(result.energy);
     result.converged = labels == foreground;
     foreground = std::move(labels);

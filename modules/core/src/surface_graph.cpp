@@ -56,14 +56,16 @@ void assignLinks(const LinkList& links, SurfaceGraph& graph) {
 void checkSurfaceGraph(const SurfaceGraph& graph) {
   const std::int32_t n = graph.numNodes();
   auto fail = [](const std::string& what) { throw Error("surface graph: " + what); };
-  if (graph.normals.size() != graph.positions.size() || graph.areas.size() != graph.positions.size())
+  if (graph.normals.size() != graph.positions.size() ||
+      graph.areas.size() != graph.positions.size())
     fail("positions, normals and areas differ in length");
   if (graph.offsets.size() != static_cast<std::size_t>(n) + 1 || graph.offsets.front() != 0 ||
       graph.offsets.back() != graph.numLinks())
     fail("offsets do not span the link arrays");
   if (graph.geodesic.size() != graph.neighbors.size()) fail("geodesic and neighbors differ");
   for (std::int32_t i = 0; i < n; ++i) {
-    if (graph.offsets[i] > graph.offsets[i + 1]) fail("offsets decrease at node " + std::to_string(i));
+    if (graph.offsets[i] > graph.offsets[i + 1])
+      fail("offsets decrease at node " + std::to_string(i));
     for (std::int64_t k = graph.offsets[i]; k < graph.offsets[i + 1]; ++k) {
       const std::int32_t j = graph.neighbors[k];
       const std::string link = "link " + std::to_string(i) + "-" + std::to_string(j);

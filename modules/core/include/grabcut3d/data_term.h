@@ -24,7 +24,6 @@ struct DataTerm {
 /// its shortest link into B; paths then run only through F. Ties break by node index, so the
 /// result is deterministic. `foreground` has one entry per node (1 = F).
 DataTerm computeDataTerm(const SurfaceGraph& graph, const EdgeWeights& weights,
-                         const std::vector<std::uint8_t>& foreground,
-                         const Parameters& parameters);
+                         const std::vector<std::uint8_t>& foreground, const Parameters& parameters);
 
 }  // namespace grabcut3d

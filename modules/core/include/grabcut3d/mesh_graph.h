@@ -26,11 +26,11 @@ struct MeshArrays {
 
 /// What the face graph builder found in the mesh's topology.
 struct MeshTopologyReport {
-  std::int64_t manifold_edges = 0;     ///< edges shared by exactly two faces
-  std::int64_t boundary_edges = 0;     ///< edges of one face only: no link
-  std::int64_t nonmanifold_edges = 0;  ///< edges of three or more faces: all pairs linked
-  std::int64_t degenerate_faces = 0;   ///< zero area: normal left as the zero vector
-  std::int64_t flipped_faces = 0;      ///< normals reversed to agree with their neighbours
+  std::int64_t manifold_edges = 0;         ///< edges shared by exactly two faces
+  std::int64_t boundary_edges = 0;         ///< edges of one face only: no link
+  std::int64_t nonmanifold_edges = 0;      ///< edges of three or more faces: all pairs linked
+  std::int64_t degenerate_faces = 0;       ///< zero area: normal left as the zero vector
+  std::int64_t flipped_faces = 0;          ///< normals reversed to agree with their neighbours
   std::int64_t orientation_conflicts = 0;  ///< manifold edges left inconsistent (non-orientable)
   std::int32_t components = 0;             ///< connected components of the face graph
 };

@@ -19,14 +19,14 @@ using StageTimings = std::vector<std::pair<std::string, double>>;
 
 /// What one segmentation produced.
 struct SegmentationResult {
-  std::vector<std::uint8_t> labels;  ///< per node: 1 object, 0 rest
+  std::vector<std::uint8_t> labels;     ///< per node: 1 object, 0 rest
   std::int64_t initial_foreground = 0;  ///< nodes inside the box(es)
   std::int64_t object_nodes = 0;        ///< nodes labelled 1
   int iterations = 0;                   ///< graph-cut solves run
   bool converged = false;  ///< the last solve left the labels unchanged (else the cap stopped it)
   double energy = 0.0;     ///< E(L) of the final labels under the last data term
   std::vector<double> energy_per_iteration;
-  EdgeWeights weights;     ///< normalisers and per-link terms, for reports and tests
+  EdgeWeights weights;  ///< normalisers and per-link terms, for reports and tests
   StageTimings timings;
 };
 
