@@ -1,3 +1,11 @@
 grabcut3d_add_module(evaluation
-  SOURCES src/binary_scores.cpp
+  SOURCES
+    src/binary_scores.cpp
+    src/consistency_error.cpp
+    src/contingency_table.cpp
+    src/cut_discrepancy.cpp
+    src/hamming_distance.cpp
+    src/label_transfer.cpp
+    src/rand_index.cpp
+    src/segmentation_comparison.cpp
   PUBLIC_DEPENDS grabcut3d::core)

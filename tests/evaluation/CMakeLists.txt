@@ -1,1 +1,3 @@
-grabcut3d_add_test(test_evaluation SOURCES test_binary_scores.cpp LIBS grabcut3d::evaluation)
+grabcut3d_add_test(test_evaluation
+  SOURCES test_binary_scores.cpp test_label_transfer.cpp test_segmentation_metrics.cpp
+  LIBS grabcut3d::evaluation)
