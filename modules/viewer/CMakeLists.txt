@@ -1,0 +1,14 @@
+# Rendering support shared by the viewer and `grabcut3d render`: the vtkCamera <-> pinhole
+# conversion and the scene view (colouring by labels, box frusta, PNG output). Only this module
+# and its users link VTK's rendering modules.
+find_package(VTK 9.1 REQUIRED COMPONENTS
+  CommonTransforms FiltersCore IOImage RenderingCore RenderingOpenGL2)
+grabcut3d_add_module(viewer
+  SOURCES
+    src/scene_view.cpp
+    src/vtk_camera.cpp
+  PUBLIC_DEPENDS
+    grabcut3d::core VTK::RenderingCore
+  PRIVATE_DEPENDS
+    VTK::CommonTransforms VTK::FiltersCore VTK::IOImage VTK::RenderingOpenGL2)
+vtk_module_autoinit(TARGETS grabcut3d_viewer MODULES VTK::RenderingCore VTK::RenderingOpenGL2)
