@@ -82,7 +82,7 @@ INSTANTIATE_TEST_SUITE_P(Generated, SyntheticScenes, ::testing::ValuesIn(testSce
                                   std::to_string(int(spec.noise * 10));
                          });
 
-TEST(GrabCut3DMesh, GraphIsBuiltOnceAndBothOutputsAgree) {
+TEST(GrabCut3DMesh, InputIsReadOnceAndBothOutputsAgree) {
   const SyntheticScene scene = generateSyntheticScene(SyntheticSceneSpec{20000, 3, 0.0, true, 4});
   auto mesh = std::make_shared<pcl::PolygonMesh>(polygonMeshFromArrays(scene.mesh));
   GrabCut3DMesh grabcut;
@@ -95,12 +95,11 @@ TEST(GrabCut3DMesh, GraphIsBuiltOnceAndBothOutputsAgree) {
       if (name == stage) return true;
     return false;
   };
-  EXPECT_TRUE(has_stage("adjacency"));
-  const auto graph = grabcut.getGraph();
+  EXPECT_TRUE(has_stage("ingestion"));
+  EXPECT_TRUE(has_stage("region"));
   pcl::PolygonMesh object;
   grabcut.segment(object);
-  EXPECT_FALSE(has_stage("adjacency"));
-  EXPECT_EQ(grabcut.getGraph(), graph);
+  EXPECT_FALSE(has_stage("ingestion"));
   EXPECT_EQ(object.polygons.size(), faces.indices.size());
   // The object mesh keeps only the vertices its faces use.
   EXPECT_LT(object.cloud.width, mesh->cloud.width);
@@ -112,6 +111,31 @@ TEST(GrabCut3DMesh, GraphIsBuiltOnceAndBothOutputsAgree) {
   pcl::PointIndices vtk_faces;
   from_vtk.segment(vtk_faces);
   EXPECT_EQ(vtk_faces.indices, faces.indices);
+}
+
+TEST_P(SyntheticScenes, BoxRegionGivesTheLabelsOfTheWholeGraph) {
+  const SyntheticScene scene = generateSyntheticScene(GetParam());
+  auto mesh = std::make_shared<pcl::PolygonMesh>(polygonMeshFromArrays(scene.mesh));
+  GrabCut3DMesh region, whole;
+  region.setInputMesh(mesh);
+  whole.setInputMesh(mesh);
+  whole.setRestrictToBoxRegion(false);
+  for (const SyntheticObject& object : scene.objects) {
+    for (const BoxPrompt& box : {object.loose_box, object.tight_box}) {
+      region.setBoxes({box});
+      whole.setBoxes({box});
+      pcl::PointIndices region_faces, whole_faces;
+      region.segment(region_faces);
+      whole.segment(whole_faces);
+      EXPECT_EQ(region_faces.indices, whole_faces.indices) << "object " << object.label;
+      EXPECT_EQ(region.getResult().iterations, whole.getResult().iterations);
+      EXPECT_DOUBLE_EQ(region.getResult().energy, whole.getResult().energy);
+      EXPECT_DOUBLE_EQ(region.getResult().weights.mean_angular,
+                       whole.getResult().weights.mean_angular);
+    }
+  }
+  // The whole graph was built once, for all the boxes.
+  EXPECT_EQ(whole.getGraph()->numNodes(), scene.mesh.numFaces());
 }
 
 TEST(GrabCut3DMesh, TwoViewsIntersect) {

@@ -626,3 +626,43 @@ TEST(MaxFlowTest, Deterministic) {
 
 }  // namespace
 }  // namespace grabcut3d
+
+namespace grabcut3d {
+namespace {
+
+// The warm start is a reparametrisation: with any forest and order, the flow and (for integer
+// capacities, where no rounding can tip a tie) the cut are those of the cold solve.
+TEST(MaxFlowTest, WarmStartChangesNeitherFlowNorCut) {
+  Rng rng(777);
+  for (int trial = 0; trial < 200; ++trial) {
+    const int n = std::uniform_int_distribution<int>(2, 150)(rng);
+    const bool integer_only = trial % 2 == 0;
+    const Problem p = randomProblem(rng, n, 2.0, integer_only);
+    MaxFlow cold;
+    load(p, cold);
+    const Capacity cold_flow = cold.solve();
+    // A random forest along the graph's edges: each node pushes to a random earlier neighbour.
+    std::vector<int> downhill(n, -1), order(n);
+    for (const TestEdge& e : p.edges) {
+      const int later = std::max(e.i, e.j), earlier = std::min(e.i, e.j);
+      if (downhill[later] < 0 || std::bernoulli_distribution(0.5)(rng)) downhill[later] = earlier;
+    }
+    for (int v = 0; v < n; ++v) order[v] = n - 1 - v;  // every node before its target
+    MaxFlow warm;
+    load(p, warm);
+    warm.setWarmStart(order, downhill);
+    const Capacity warm_flow = warm.solve();
+    SCOPED_TRACE(::testing::Message() << "trial " << trial << " n " << n);
+    expectNear(warm_flow, cold_flow, "warm vs cold flow");
+    expectNear(cutCapacity(p, labels(warm)), warm_flow, "cut capacity vs flow");
+    if (integer_only) {
+      EXPECT_EQ(labels(warm), labels(cold));
+    }
+  }
+  MaxFlow mf(3);
+  EXPECT_THROW(mf.setWarmStart({0}, {1}), std::invalid_argument);  // one target per node
+  EXPECT_THROW(mf.setWarmStart({0}, {5, -1, -1}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace grabcut3d

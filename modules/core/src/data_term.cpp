@@ -22,6 +22,7 @@ DataTerm computeDataTerm(const SurfaceGraph& graph, const EdgeWeights& weights,
   DataTerm term;
   term.path_distance.assign(n, 0.0);
   term.background_cost.assign(n, 0.0);
+  term.toward_background.assign(n, -1);
 
   using Entry = std::pair<double, std::int32_t>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
@@ -38,11 +39,13 @@ DataTerm computeDataTerm(const SurfaceGraph& graph, const EdgeWeights& weights,
     const auto [distance, i] = queue.top();
     queue.pop();
     if (distance > term.path_distance[i]) continue;  // a stale entry
+    term.settle_order.push_back(i);
     for (std::int64_t k = graph.offsets[i]; k < graph.offsets[i + 1]; ++k) {
       const std::int32_t j = graph.neighbors[k];
       const double through_i = distance + weights.distance[k];
       if (foreground[j] && through_i < term.path_distance[j]) {
         term.path_distance[j] = through_i;
+        term.toward_background[j] = i;
         queue.emplace(through_i, j);
       }
     }

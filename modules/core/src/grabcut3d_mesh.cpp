@@ -1,6 +1,7 @@
 #include "grabcut3d/grabcut3d_mesh.h"
 
 #include <chrono>
+#include <cmath>
 
 #include <vtkPolyData.h>
 
@@ -21,34 +22,43 @@ GrabCut3DMesh::~GrabCut3DMesh() = default;
 void GrabCut3DMesh::setInputMesh(const pcl::PolygonMesh::ConstPtr& mesh) {
   mesh_ = mesh;
   polydata_ = nullptr;
+  arrays_.reset();
+  centroids_.clear();
   graph_.reset();
+  graph_from_user_ = false;
+  input_timings_.clear();
 }
 
 void GrabCut3DMesh::setInputPolyData(const vtkSmartPointer<vtkPolyData>& polydata) {
+  setInputMesh(nullptr);
   polydata_ = polydata;
-  mesh_.reset();
-  graph_.reset();
 }
 
 void GrabCut3DMesh::setInputGraph(const std::shared_ptr<const SurfaceGraph>& graph) {
+  setInputMesh(nullptr);
   graph_ = graph;
-  mesh_.reset();
-  polydata_ = nullptr;
+  graph_from_user_ = true;
   topology_ = {};
-  graph_timings_.clear();
+}
+
+void GrabCut3DMesh::prepareArrays() {
+  if (arrays_) return;
+  const auto start = std::chrono::steady_clock::now();
+  auto arrays = std::make_shared<MeshArrays>(mesh_ ? meshArraysFromPolygonMesh(*mesh_)
+                                                   : meshArraysFromPolyData(polydata_));
+  if (arrays->numFaces() == 0) throw Error("GrabCut3DMesh: the input mesh has no faces");
+  centroids_ = faceCentroids(*arrays);
+  arrays_ = std::move(arrays);
+  input_timings_.emplace_back("ingestion", secondsSince(start));
 }
 
 std::shared_ptr<const SurfaceGraph> GrabCut3DMesh::getGraph() {
   if (graph_) return graph_;
   if (!mesh_ && !polydata_) throw Error("GrabCut3DMesh: no input; call setInputMesh first");
-  auto start = std::chrono::steady_clock::now();
-  const MeshArrays arrays =
-      mesh_ ? meshArraysFromPolygonMesh(*mesh_) : meshArraysFromPolyData(polydata_);
-  if (arrays.numFaces() == 0) throw Error("GrabCut3DMesh: the input mesh has no faces");
-  graph_timings_ = {{"ingestion", secondsSince(start)}};
-  start = std::chrono::steady_clock::now();
-  graph_ = std::make_shared<const SurfaceGraph>(buildFaceGraph(arrays, &topology_));
-  graph_timings_.emplace_back("adjacency", secondsSince(start));
+  prepareArrays();
+  const auto start = std::chrono::steady_clock::now();
+  graph_ = std::make_shared<const SurfaceGraph>(buildFaceGraph(*arrays_, &topology_));
+  input_timings_.emplace_back("adjacency", secondsSince(start));
   return graph_;
 }
 
@@ -59,16 +69,47 @@ void GrabCut3DMesh::initCompute() {
   if (boxes_.empty()) throw Error("GrabCut3DMesh: no boxes; call setBoxes with at least one box");
   for (std::size_t b = 0; b < boxes_.size(); ++b) validateBoxPrompt(boxes_[b], b);
   validateParameters(parameters_);
-  getGraph();
+  if (!graph_from_user_) prepareArrays();
 }
 
 void GrabCut3DMesh::run() {
   initCompute();
-  GrabCutSolver solver(graph_, parameters_);
-  result_ = solver.segment(boxes_);
-  // The graph's cost is paid once per input: report it with the first result only.
-  result_.timings.insert(result_.timings.begin(), graph_timings_.begin(), graph_timings_.end());
-  graph_timings_.clear();
+  const bool whole_graph =
+      graph_from_user_ || !restrict_to_box_region_ || !std::isinf(parameters_.hard_background_cost);
+  if (whole_graph) {
+    GrabCutSolver solver(getGraph(), parameters_);
+    result_ = solver.segment(boxes_);
+  } else {
+    runOnBoxRegion();
+  }
+  // The input's one-off costs are reported with the first result after it was set.
+  result_.timings.insert(result_.timings.begin(), input_timings_.begin(), input_timings_.end());
+  input_timings_.clear();
+}
+
+void GrabCut3DMesh::runOnBoxRegion() {
+  auto start = std::chrono::steady_clock::now();
+  StageTimings timings;
+  auto lap = [&](const char* stage) {
+    timings.emplace_back(stage, secondsSince(start));
+    start = std::chrono::steady_clock::now();
+  };
+  const std::vector<std::uint8_t> inside = insideAllFrusta(centroids_, boxes_);
+  lap("frustum");
+  const std::vector<std::int32_t> region = faceRegion(*arrays_, inside);
+  lap("region");
+  auto graph = std::make_shared<const SurfaceGraph>(buildFaceGraph(*arrays_, region, &topology_));
+  std::vector<std::uint8_t> region_foreground(region.size());
+  for (std::size_t k = 0; k < region.size(); ++k) region_foreground[k] = inside[region[k]];
+  lap("adjacency");
+  result_ = GrabCutSolver(graph, parameters_).segment(region_foreground);
+  start = std::chrono::steady_clock::now();
+  std::vector<std::uint8_t> labels(inside.size(), 0);
+  for (std::size_t k = 0; k < region.size(); ++k) labels[region[k]] = result_.labels[k];
+  result_.labels = std::move(labels);
+  lap("labels");
+  result_.timings.insert(result_.timings.begin(), timings.begin(), timings.end() - 1);
+  result_.timings.push_back(timings.back());
 }
 
 void GrabCut3DMesh::segment(pcl::PointIndices& object_faces) {

@@ -47,6 +47,8 @@ void MaxFlow::reset(int num_nodes) {
   changed_.clear();
   is_changed_.clear();
   orphans_.clear();
+  warm_order_.clear();
+  warm_downhill_.clear();
   active_head_ = active_tail_ = kQueueEnd;
   time_ = 0;
   csr_valid_ = state_valid_ = solved_ = last_solve_reused_ = false;
@@ -195,12 +197,15 @@ bool MaxFlow::initFromScratch(Capacity infinity_substitute) {
   orphans_.clear();
   time_ = 0;
   for (int v = 0; v < num_nodes_; ++v) {
-    Node& node = nodes_[v];
     // Sending min(cs, ct) straight through both terminal arcs leaves at most one of them with
     // residual capacity; computeFlow() accounts for that directly routed part.
-    node.tr = sub(source_cap_[v]) - sub(sink_cap_[v]);
-    node.next_active = kNotQueued;
+    nodes_[v].tr = sub(source_cap_[v]) - sub(sink_cap_[v]);
     terminal_flow_[v] = 0;
+  }
+  applyWarmStart();
+  for (int v = 0; v < num_nodes_; ++v) {
+    Node& node = nodes_[v];
+    node.next_active = kNotQueued;
     if (node.tr > 0) {
       makeRoot(v, kSourceTree);
       activate(v);
@@ -215,6 +220,40 @@ bool MaxFlow::initFromScratch(Capacity infinity_substitute) {
     }
   }
   return true;
+}
+
+void MaxFlow::setWarmStart(std::vector<int> order, std::vector<int> downhill) {
+  if (!order.empty() && downhill.size() != static_cast<std::size_t>(num_nodes_)) {
+    throw std::invalid_argument("MaxFlow::setWarmStart: downhill needs one entry per node");
+  }
+  for (int v : order) checkNode(v);
+  for (int d : downhill) {
+    if (d >= num_nodes_ || d < -1) throw std::invalid_argument("MaxFlow::setWarmStart: bad target");
+  }
+  warm_order_ = std::move(order);
+  warm_downhill_ = std::move(downhill);
+}
+
+void MaxFlow::applyWarmStart() {
+  // Pushing x along v→p is the same reparametrisation an augmenting path makes at its ends:
+  // v's supply and p's deficit both change by x, so every cut keeps its capacity.
+  for (int v : warm_order_) {
+    const int p = warm_downhill_[v];
+    Capacity supply = nodes_[v].tr;
+    if (p < 0 || !(supply > 0) || std::isinf(supply)) continue;
+    for (int a = nodes_[v].first_arc, end = nodes_[v + 1].first_arc; a < end; ++a) {
+      if (arcs_[a].head != p) continue;
+      const Capacity x = std::min(supply, arcs_[a].rcap);
+      if (!(x > 0) || std::isinf(x)) continue;
+      arcs_[a].rcap -= x;
+      arcs_[arcs_[a].rev].rcap += x;
+      nodes_[v].tr -= x;
+      terminal_flow_[v] += x;
+      nodes_[p].tr += x;
+      terminal_flow_[p] -= x;
+      supply -= x;
+    }
+  }
 }
 
 void MaxFlow::applyTerminalChanges() {

@@ -17,18 +17,18 @@ void MeshArrays::addFace(std::initializer_list<std::int32_t> vertices) {
 
 namespace {
 
-void validateMesh(const MeshArrays& mesh) {
+// `faces`: the subset to check, in increasing order; nullptr checks every face.
+void validateMesh(const MeshArrays& mesh, const std::vector<std::int32_t>* faces) {
   if (mesh.face_offsets.empty() || mesh.face_offsets.front() != 0 ||
       mesh.face_offsets.back() != static_cast<std::int64_t>(mesh.face_vertices.size())) {
     throw Error("mesh: face offsets do not span the face vertex list");
   }
-  for (std::int32_t v = 0; v < mesh.numPoints(); ++v) {
-    if (!mesh.points[v].allFinite()) {
-      throw Error("mesh: vertex " + std::to_string(v) +
-                  " has a non-finite coordinate (NaN or infinity); expected finite x, y, z");
+  const std::size_t count = faces ? faces->size() : static_cast<std::size_t>(mesh.numFaces());
+  for (std::size_t node = 0; node < count; ++node) {
+    const std::int32_t f = faces ? (*faces)[node] : static_cast<std::int32_t>(node);
+    if (f < 0 || f >= mesh.numFaces() || (node > 0 && faces && (*faces)[node - 1] >= f)) {
+      throw Error("mesh: the face subset must list faces in increasing order, without repeats");
     }
-  }
-  for (std::int32_t f = 0; f < mesh.numFaces(); ++f) {
     const std::int64_t size = mesh.face_offsets[f + 1] - mesh.face_offsets[f];
     if (size < 3) {
       throw Error("mesh: face " + std::to_string(f) + " has " + std::to_string(size) +
@@ -39,6 +39,10 @@ void validateMesh(const MeshArrays& mesh) {
       if (v < 0 || v >= mesh.numPoints()) {
         throw Error("mesh: face " + std::to_string(f) + " names vertex " + std::to_string(v) +
                     ", outside the " + std::to_string(mesh.numPoints()) + " vertices");
+      }
+      if (!mesh.points[v].allFinite()) {
+        throw Error("mesh: vertex " + std::to_string(v) +
+                    " has a non-finite coordinate (NaN or infinity); expected finite x, y, z");
       }
     }
   }
@@ -82,43 +86,103 @@ struct HalfEdge {
 
 }  // namespace
 
+std::vector<Eigen::Vector3d> faceCentroids(const MeshArrays& mesh) {
+  validateMesh(mesh, nullptr);
+  std::vector<Eigen::Vector3d> centroids(mesh.numFaces());
+  Eigen::Vector3d normal;
+  double area;
+  for (std::int32_t f = 0; f < mesh.numFaces(); ++f)
+    faceGeometry(mesh, f, centroids[f], normal, area);
+  return centroids;
+}
+
+std::vector<std::int32_t> faceRegion(const MeshArrays& mesh,
+                                     const std::vector<std::uint8_t>& core) {
+  if (core.size() != static_cast<std::size_t>(mesh.numFaces())) {
+    throw Error("face region: " + std::to_string(core.size()) + " mask entries for " +
+                std::to_string(mesh.numFaces()) + " faces");
+  }
+  // A face sharing an edge with a core face shares two of its vertices; faces with two marked
+  // vertices are a superset of the edge ring, which is harmless (they are background).
+  std::vector<std::uint8_t> marked(mesh.points.size(), 0);
+  for (std::int32_t f = 0; f < mesh.numFaces(); ++f) {
+    if (!core[f]) continue;
+    for (std::int64_t k = mesh.face_offsets[f]; k < mesh.face_offsets[f + 1]; ++k) {
+      const std::int32_t v = mesh.face_vertices[k];
+      if (v >= 0 && v < mesh.numPoints()) marked[v] = 1;
+    }
+  }
+  std::vector<std::int32_t> region;
+  for (std::int32_t f = 0; f < mesh.numFaces(); ++f) {
+    int hits = 0;
+    for (std::int64_t k = mesh.face_offsets[f]; k < mesh.face_offsets[f + 1] && hits < 2; ++k) {
+      const std::int32_t v = mesh.face_vertices[k];
+      hits += v >= 0 && v < mesh.numPoints() && marked[v];
+    }
+    if (core[f] || hits >= 2) region.push_back(f);
+  }
+  return region;
+}
+
 SurfaceGraph buildFaceGraph(const MeshArrays& mesh, MeshTopologyReport* report) {
-  validateMesh(mesh);
+  std::vector<std::int32_t> all(mesh.numFaces());
+  for (std::int32_t f = 0; f < mesh.numFaces(); ++f) all[f] = f;
+  return buildFaceGraph(mesh, all, report);
+}
+
+SurfaceGraph buildFaceGraph(const MeshArrays& mesh, const std::vector<std::int32_t>& faces,
+                            MeshTopologyReport* report) {
+  validateMesh(mesh, &faces);
   MeshTopologyReport stats;
-  const std::int32_t num_faces = mesh.numFaces();
+  const std::int32_t num_faces = static_cast<std::int32_t>(faces.size());
   SurfaceGraph graph;
   graph.positions.resize(num_faces);
   graph.normals.resize(num_faces);
   graph.areas.resize(num_faces);
-  for (std::int32_t f = 0; f < num_faces; ++f) {
-    faceGeometry(mesh, f, graph.positions[f], graph.normals[f], graph.areas[f]);
-    if (graph.areas[f] == 0.0) ++stats.degenerate_faces;
+  for (std::int32_t node = 0; node < num_faces; ++node) {
+    faceGeometry(mesh, faces[node], graph.positions[node], graph.normals[node], graph.areas[node]);
+    if (graph.areas[node] == 0.0) ++stats.degenerate_faces;
   }
 
-  // Counting sort of polygon sides by their smaller vertex: sides sharing both vertices then
-  // sit together in a short bucket, which beats a global sort and a hash map.
-  const std::size_t num_points = mesh.points.size();
-  std::vector<std::int64_t> bucket(num_points + 1, 0);
+  // Counting sort of polygon sides by their smaller vertex (renumbered densely over the faces'
+  // vertices): sides sharing both vertices then sit together in a short bucket, which beats a
+  // global sort and a hash map.
+  std::vector<std::int32_t> local_vertex(mesh.points.size(), -1);
+  std::int32_t num_points = 0;
+  for (std::int32_t f : faces) {
+    for (std::int64_t k = mesh.face_offsets[f]; k < mesh.face_offsets[f + 1]; ++k) {
+      std::int32_t& local = local_vertex[mesh.face_vertices[k]];
+      if (local < 0) local = num_points++;
+    }
+  }
+  std::vector<std::int64_t> bucket(static_cast<std::size_t>(num_points) + 1, 0);
   auto for_each_side = [&](auto&& visit) {
-    for (std::int32_t f = 0; f < num_faces; ++f) {
+    for (std::int32_t node = 0; node < num_faces; ++node) {
+      const std::int32_t f = faces[node];
       const std::int64_t begin = mesh.face_offsets[f], end = mesh.face_offsets[f + 1];
       for (std::int64_t k = begin; k < end; ++k) {
-        const std::int32_t a = mesh.face_vertices[k];
-        const std::int32_t b = mesh.face_vertices[k + 1 == end ? begin : k + 1];
-        if (a != b) visit(a, b, f);
+        const std::int32_t a = local_vertex[mesh.face_vertices[k]];
+        const std::int32_t b = local_vertex[mesh.face_vertices[k + 1 == end ? begin : k + 1]];
+        if (a != b) visit(a, b, node);
       }
     }
   };
   for_each_side(
       [&](std::int32_t a, std::int32_t b, std::int32_t) { ++bucket[std::min(a, b) + 1]; });
-  for (std::size_t v = 0; v < num_points; ++v) bucket[v + 1] += bucket[v];
+  for (std::int32_t v = 0; v < num_points; ++v) bucket[v + 1] += bucket[v];
   std::vector<HalfEdge> sides(static_cast<std::size_t>(bucket.back()));
   {
     std::vector<std::int64_t> fill(bucket.begin(), bucket.end() - 1);
-    for_each_side([&](std::int32_t a, std::int32_t b, std::int32_t f) {
-      sides[fill[std::min(a, b)]++] = HalfEdge{std::max(a, b), f, a < b};
+    for_each_side([&](std::int32_t a, std::int32_t b, std::int32_t node) {
+      sides[fill[std::min(a, b)]++] = HalfEdge{std::max(a, b), node, a < b};
     });
   }
+  // Midpoints need the original vertices of the local numbering.
+  std::vector<std::int32_t> global_vertex(num_points);
+  for (std::size_t v = 0; v < local_vertex.size(); ++v) {
+    if (local_vertex[v] >= 0) global_vertex[local_vertex[v]] = static_cast<std::int32_t>(v);
+  }
+  local_vertex = {};
 
   LinkList links;
   links.source.reserve(sides.size());
@@ -127,7 +191,7 @@ SurfaceGraph buildFaceGraph(const MeshArrays& mesh, MeshTopologyReport* report) 
   // Whether two faces walk their shared manifold edge the same way (a winding disagreement).
   std::vector<std::int32_t> manifold_a, manifold_b;
   std::vector<std::uint8_t> manifold_same_direction;
-  for (std::size_t v = 0; v < num_points; ++v) {
+  for (std::int32_t v = 0; v < num_points; ++v) {
     const auto first = sides.begin() + bucket[v], last = sides.begin() + bucket[v + 1];
     // Buckets hold a vertex's few sides: an insertion sort, stable so faces stay in order.
     for (auto i = first; i != last; ++i) {
@@ -144,7 +208,8 @@ SurfaceGraph buildFaceGraph(const MeshArrays& mesh, MeshTopologyReport* report) 
       if (size == 2) ++stats.manifold_edges;
       if (size > 2) ++stats.nonmanifold_edges;
       const Eigen::Vector3d midpoint =
-          0.5 * (mesh.points[v] + mesh.points[group->other_vertex]).cast<double>();
+          0.5 * (mesh.points[global_vertex[v]] + mesh.points[global_vertex[group->other_vertex]])
+                    .cast<double>();
       for (auto x = group; x != group_end; ++x) {
         for (auto y = x + 1; y != group_end; ++y) {
           if (x->face == y->face) continue;

@@ -44,6 +44,10 @@ class FlowNetwork {
       }
     }
     flow_.reset(static_cast<int>(graph_node_.size()));
+    // Every refinement renormalises the whole data term, so the previous residual graph is a
+    // poor start (measured: slower than a fresh, warm-started solve); the network is kept, the
+    // flow restarts.
+    flow_.setReuse(false);
     boundary_capacity_.assign(graph_node_.size(), 0.0);
     for (std::int32_t i : graph_node_) {
       for (std::int64_t k = graph.offsets[i]; k < graph.offsets[i + 1]; ++k) {
@@ -71,6 +75,20 @@ class FlowNetwork {
                                     background_cost_ + boundary_capacity_[v]);
       }
     }
+  }
+
+  /// Routes the source supply along the data term's shortest paths towards B before the first
+  /// search: that is where the flow has to go, and it spares the solver long augmenting paths.
+  void setWarmStart(const DataTerm& data) {
+    std::vector<int> order, downhill(graph_node_.size(), -1);
+    order.reserve(data.settle_order.size());
+    for (auto i = data.settle_order.rbegin(); i != data.settle_order.rend(); ++i) {
+      const std::int32_t v = flow_node_[*i], toward = data.toward_background[*i];
+      if (v < 0) continue;
+      order.push_back(v);
+      if (toward >= 0) downhill[v] = flow_node_[toward];
+    }
+    flow_.setWarmStart(std::move(order), std::move(downhill));
   }
 
   double solve() { return flow_.solve(); }
@@ -153,6 +171,7 @@ SegmentationResult GrabCutSolver::segment(
   while (result.iterations < parameters_.max_iterations) {
     const DataTerm data = computeDataTerm(graph, result.weights, foreground, parameters_);
     network.setDataTerm(data, foreground);
+    network.setWarmStart(data);
     data_seconds += watch.lap();
     network.solve();
     std::vector<std::uint8_t> labels = network.labels();

@@ -18,6 +18,11 @@ struct DataTerm {
   /// the label 1 is the constant K, kept by the solver).
   std::vector<double> background_cost;
   double mean_path_distance = 0.0;  ///< <g>, over the nodes of F with a finite g
+  /// The shortest-path forest: per node, the neighbour in F that its shortest path to B goes
+  /// through next; -1 where the path steps straight into B, outside F, and where unreachable.
+  std::vector<std::int32_t> toward_background;
+  /// The nodes of F with a finite g in the order Dijkstra settled them (increasing g).
+  std::vector<std::int32_t> settle_order;
 };
 
 /// Multi-source Dijkstra from B into F: every node of F that touches B starts at the length of

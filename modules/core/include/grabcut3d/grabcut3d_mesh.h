@@ -26,9 +26,13 @@ namespace grabcut3d {
 ///   pcl::PointIndices object_faces;
 ///   grabcut->segment(object_faces);       // indices into mesh->polygons
 ///
-/// The face graph is built once per input and kept, so calling setBoxes() and segment() again
-/// (a second box, a new view) costs only the cut. Errors (no input, no boxes, bad parameters,
-/// a malformed mesh) throw grabcut3d::Error with a message naming the problem.
+/// Only the faces inside the boxes' frusta and the faces sharing an edge with them take part
+/// (the rest is hard background), so the cost follows the box, not the scene: the mesh is read
+/// into flat arrays once per input, and each segment() builds the graph of the box region only.
+/// The labels are those of the whole-mesh graph (setRestrictToBoxRegion(false)); see
+/// docs/performance.md for why, and for the one exception (orientation repair of inconsistently
+/// wound meshes is decided within the region). Errors (no input, no boxes, bad parameters, a
+/// malformed mesh) throw grabcut3d::Error with a message naming the problem.
 class GrabCut3DMesh {
  public:
   using Ptr = std::shared_ptr<GrabCut3DMesh>;
@@ -53,6 +57,12 @@ class GrabCut3DMesh {
   void setParameters(const Parameters& parameters) { parameters_ = parameters; }
   const Parameters& getParameters() const { return parameters_; }
 
+  /// true (default): build the graph of the box region for each segmentation; false: build the
+  /// whole mesh's graph once and keep it. A finite hard_background_cost always uses the whole
+  /// graph, since then every face can change label.
+  void setRestrictToBoxRegion(bool restrict) { restrict_to_box_region_ = restrict; }
+  bool getRestrictToBoxRegion() const { return restrict_to_box_region_; }
+
   /// Runs the segmentation; `object_faces` gets the indices of the object's faces.
   void segment(pcl::PointIndices& object_faces);
   /// Runs the segmentation; `object` gets the object's faces and the vertices they use (with
@@ -61,9 +71,10 @@ class GrabCut3DMesh {
 
   /// The record of the last segment(): per-face labels, iterations, energy, stage timings.
   const SegmentationResult& getResult() const { return result_; }
-  /// What the graph builder found in the mesh (boundary and non-manifold edges, flips).
+  /// What the graph builder found in the last graph it built (the box region's, or the whole
+  /// mesh's): boundary and non-manifold edges, flipped faces, components.
   const MeshTopologyReport& getTopologyReport() const { return topology_; }
-  /// The face graph (built on first use).
+  /// The whole mesh's face graph (built on first use and kept).
   std::shared_ptr<const SurfaceGraph> getGraph();
 
  protected:
@@ -72,14 +83,20 @@ class GrabCut3DMesh {
 
  private:
   void run();
+  void runOnBoxRegion();
+  void prepareArrays();
 
   pcl::PolygonMesh::ConstPtr mesh_;
   vtkSmartPointer<vtkPolyData> polydata_;
-  std::shared_ptr<const SurfaceGraph> graph_;
+  std::shared_ptr<const MeshArrays> arrays_;   // the mesh input as flat arrays
+  std::vector<Eigen::Vector3d> centroids_;     // per face, for the frustum test
+  std::shared_ptr<const SurfaceGraph> graph_;  // the whole graph, or the user's
+  bool graph_from_user_ = false;
+  bool restrict_to_box_region_ = true;
   std::vector<BoxPrompt> boxes_;
   Parameters parameters_;
   MeshTopologyReport topology_;
-  StageTimings graph_timings_;  // ingestion and adjacency, reported with the first result
+  StageTimings input_timings_;  // ingestion (and a whole graph), reported with the next result
   SegmentationResult result_;
 };
 

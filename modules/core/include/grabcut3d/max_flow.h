@@ -77,6 +77,14 @@ class MaxFlow {
 
   /// Value returned by the last solve() (0 before).
   Capacity flow() const { return flow_; }
+  /// A hint for solves that start from scratch: before the search, each node in `order` passes
+  /// the source supply it holds on to `downhill[node]` (a neighbour; -1: keep it), as far as the
+  /// arc between them allows. Every push is an exact reparametrisation of the energy, so the flow
+  /// value and the cut are unchanged; only the work is. It pays where supply must travel far to
+  /// reach the sink: pass a shortest-path forest towards the sink-connected nodes, each node
+  /// before the node it pushes to. An empty order clears the hint.
+  void setWarmStart(std::vector<int> order, std::vector<int> downhill);
+
   /// Enables (default) or disables reusing the residual graph and trees between solves.
   void setReuse(bool enabled) { reuse_ = enabled; }
   /// True if the last solve() continued from the previous residual graph instead of restarting.
@@ -105,6 +113,7 @@ class MaxFlow {
   };
 
   void checkNode(int node) const;
+  void applyWarmStart();
   void buildCsr();
   bool initFromScratch(Capacity infinity_substitute);
   Capacity finiteSubstituteForInfinity() const;
@@ -134,6 +143,7 @@ class MaxFlow {
   std::vector<int> changed_;             // nodes whose terminal capacities changed since solve
   std::vector<std::uint8_t> is_changed_;
   std::vector<int> orphans_;
+  std::vector<int> warm_order_, warm_downhill_;
   int active_head_ = -1;
   int active_tail_ = -1;
   std::int64_t time_ = 0;

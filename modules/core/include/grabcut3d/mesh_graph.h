@@ -50,4 +50,19 @@ struct MeshTopologyReport {
 /// repeated corner contributes no edge.
 SurfaceGraph buildFaceGraph(const MeshArrays& mesh, MeshTopologyReport* report = nullptr);
 
+/// The face graph of a subset of the faces: node k is face faces[k] (listed in increasing
+/// order), linked to the other listed faces it shares an edge with. The same rules as above,
+/// applied within the subset (orientation is decided per connected part of the subset).
+SurfaceGraph buildFaceGraph(const MeshArrays& mesh, const std::vector<std::int32_t>& faces,
+                            MeshTopologyReport* report = nullptr);
+
+/// The centroid of every face, as buildFaceGraph computes them (for the frustum test before any
+/// graph exists).
+std::vector<Eigen::Vector3d> faceCentroids(const MeshArrays& mesh);
+
+/// The faces of `core` (one entry per face) and every face sharing an edge with one of them, in
+/// increasing order: the only faces a segmentation of `core` can involve. A few faces that share
+/// only two vertices with the core but no edge may be included too.
+std::vector<std::int32_t> faceRegion(const MeshArrays& mesh, const std::vector<std::uint8_t>& core);
+
 }  // namespace grabcut3d
