@@ -1,3 +1,5 @@
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 add_subdirectory(cli)
 add_subdirectory(sweep)
+add_subdirectory(eval)
+add_subdirectory(viewer)

@@ -6,6 +6,7 @@ grabcut3d_add_module(evaluation
     src/cut_discrepancy.cpp
     src/hamming_distance.cpp
     src/label_transfer.cpp
+    src/prompt_protocol.cpp
     src/rand_index.cpp
     src/segmentation_comparison.cpp
   PUBLIC_DEPENDS grabcut3d::core)

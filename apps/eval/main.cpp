@@ -1,0 +1,281 @@
+// grabcut3d_eval: scores grabcut3d and its peers on a suite of scenes with ground truth
+// (docs/evaluation.md defines the protocols and lists the commands behind every figure).
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include <pcl/console/print.h>
+#include <boost/program_options.hpp>
+
+#include "grabcut3d/binary_scores.h"
+#include "grabcut3d/error.h"
+#include "grabcut3d/io.h"
+#include "grabcut3d/label_transfer.h"
+#include "grabcut3d/prompt_protocol.h"
+#include "grabcut3d/segmentation_comparison.h"
+#include "methods.h"
+#include "report.h"
+#include "suites.h"
+
+namespace po = boost::program_options;
+using namespace grabcut3d;
+using namespace grabcut3d::eval;
+
+namespace {
+
+struct NamedMethod {
+  std::string name;
+  Method run;
+};
+
+// The comparison: every method on the protocol's box.
+std::vector<NamedMethod> protocolMethods(const std::string& suite) {
+  Parameters one_iteration;
+  one_iteration.max_iterations = 1;
+  std::vector<NamedMethod> methods = {{"box_only", boxOnly()},
+                                      {"grabcut3d", grabcut3dMethod(Parameters())},
+                                      {"grabcut3d_one_iteration", grabcut3dMethod(one_iteration)},
+                                      {"pcl_mincut", pclMinCut(MinCutOptions())},
+                                      {"pcl_lccp", pclLccp(LccpOptions())}};
+  if (suite == "osd") {
+    methods.push_back({"pcl_grabcut", pclGrabCut(GrabCutOptions())});
+    GrabCutOptions textbook;
+    textbook.textbook_beta = true;
+    methods.push_back({"pcl_grabcut_textbook", pclGrabCut(textbook)});
+  }
+  return methods;
+}
+
+// The learn-part grids: ours (gamma, sigma_u, sigma_v) and the peers' parameters.
+std::vector<NamedMethod> sweepMethods() {
+  std::vector<NamedMethod> methods;
+  for (double gamma : {50.0, 150.0, 450.0})
+    for (double sigma_u : {0.5, 1.0, 2.0})
+      for (double sigma_v : {0.5, 1.0, 2.0}) {
+        Parameters p;
+        p.gamma = gamma, p.sigma_u = sigma_u, p.sigma_v = sigma_v;
+        std::ostringstream name;
+        name << "grabcut3d gamma=" << gamma << " sigma_u=" << sigma_u << " sigma_v=" << sigma_v;
+        methods.push_back({name.str(), grabcut3dMethod(p)});
+      }
+  return methods;
+}
+
+std::vector<NamedMethod> tunePeerMethods() {
+  std::vector<NamedMethod> methods;
+  for (double radius : {0.5, 0.75, 1.0, 1.5})
+    for (double sigma : {0.002, 0.005, 0.02}) {
+      MinCutOptions o;
+      o.radius_factor = radius, o.sigma = sigma;
+      std::ostringstream name;
+      name << "pcl_mincut radius_factor=" << radius << " sigma=" << sigma;
+      methods.push_back({name.str(), pclMinCut(o)});
+    }
+  for (double margin : {0.1, 0.15, 0.3})
+    for (double concavity : {5.0, 10.0, 20.0})
+      for (double seed : {0.02, 0.03}) {
+        LccpOptions o;
+        o.margin = margin, o.concavity_tolerance = concavity, o.seed = seed;
+        std::ostringstream name;
+        name << "pcl_lccp margin=" << margin << " concavity=" << concavity << " seed=" << seed;
+        methods.push_back({name.str(), pclLccp(o)});
+      }
+  return methods;
+}
+
+std::vector<std::uint8_t> scoringMask(const Scene& scene, const Prediction& prediction) {
+  std::vector<std::uint8_t> mask;
+  if (scene.score_points) {
+    mask = prediction.points.empty() ? vertexMaskFromFaces(scene.mesh, prediction.faces)
+                                     : prediction.points;
+    for (std::size_t i = 0; i < mask.size(); ++i) mask[i] = mask[i] && scene.valid_points[i];
+  } else {
+    mask = prediction.faces.empty() ? faceMaskFromVertices(scene.mesh, prediction.points)
+                                    : prediction.faces;
+  }
+  return mask;
+}
+
+struct Evaluator {
+  std::string suite;
+  std::vector<CaseRow> rows;
+  std::map<std::string, std::vector<double>> sweep;  // setting -> learn IoUs
+
+  // Runs one method on one prompt of one case; returns the scoring mask (empty on error).
+  std::vector<std::uint8_t> run(const Case& c, const NamedMethod& method, const std::string& prompt,
+                                const std::vector<BoxPrompt>& boxes, bool record = true) {
+    const Scene& scene = *c.scene;
+    CaseRow row;
+    row.scene = scene.name, row.split = scene.split, row.object = c.object;
+    row.method = method.name, row.prompt = prompt;
+    std::vector<std::uint8_t> mask;
+    const auto start = std::chrono::steady_clock::now();
+    try {
+      mask = scoringMask(scene, method.run(scene, boxes));
+    } catch (const std::exception& e) {
+      row.error = e.what();
+    }
+    row.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const std::vector<std::uint8_t> predicted =
+        mask.empty() ? std::vector<std::uint8_t>(c.truth.size(), 0) : mask;
+    const BinaryScores count = scoreBinary(predicted, c.truth);
+    row.iou = count.iou(), row.precision = count.precision(), row.recall = count.recall();
+    row.iou_area =
+        scene.score_points ? NAN : scoreBinary(predicted, c.truth, scene.graph->areas).iou();
+    if (record) {
+      std::cerr << "[" << suite << "] " << scene.name << " object " << c.object << " "
+                << method.name << " (" << prompt << "): IoU " << std::fixed << std::setprecision(3)
+                << row.iou << ", " << std::setprecision(2) << row.seconds << " s"
+                << (row.error.empty() ? "" : " ERROR " + row.error) << "\n";
+      rows.push_back(row);
+    } else {
+      sweep[method.name].push_back(row.iou);
+    }
+    return predicted;
+  }
+};
+
+bool selected(const std::set<std::string>& only, const std::string& name) {
+  return only.empty() || only.count(name);
+}
+
+void writeSweep(const std::string& folder,
+                const std::map<std::string, std::vector<double>>& sweep) {
+  std::ostringstream md, csv;
+  md << "# Learn-part sweep\n\n| setting | cases | mean IoU | median IoU | worst IoU |\n"
+        "| --- | ---: | ---: | ---: | ---: |\n";
+  csv << "setting,cases,mean_iou,median_iou,worst_iou\n";
+  for (auto [name, values] : sweep) {
+    std::sort(values.begin(), values.end());
+    double sum = 0;
+    for (double v : values) sum += v;
+    const std::size_t n = values.size();
+    const double mean = sum / n,
+                 median = n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+    md << std::fixed << std::setprecision(3) << "| " << name << " | " << n << " | " << mean << " | "
+       << median << " | " << values.front() << " |\n";
+    csv << name << "," << n << "," << mean << "," << median << "," << values.front() << "\n";
+  }
+  writeTextFileAtomically(folder + "/sweep.md", md.str());
+  writeTextFileAtomically(folder + "/sweep.csv", csv.str());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) try {
+  std::string suite, data, out, method_list;
+  bool jitter = false, do_sweep = false, tune_peers = false;
+  po::options_description options(
+      "usage: grabcut3d_eval --suite synthetic|osd|psb --data DIR --out OUTDIR [--methods LIST] "
+      "[--jitter] [--sweep] [--tune-peers]\n\n"
+      "Writes OUTDIR/cases.csv, cases.json, summary.json, summary.md, iou_sorted.png (psb also\n"
+      "models.csv, models.json; --sweep/--tune-peers sweep.csv, sweep.md). Progress on stderr.\n"
+      "docs/evaluation.md defines the protocols.\n\noptions");
+  options.add_options()("help,h", "show this help")("suite", po::value(&suite),
+                                                    "synthetic, osd or psb")(
+      "data", po::value(&data),
+      "folder laid out like ../shared/datasets/<suite> (synthetic: "
+      "folders made by grabcut3d generate)")("out", po::value(&out), "output folder (created)")(
+      "methods", po::value(&method_list), "comma-separated subset of the methods")(
+      "jitter", po::bool_switch(&jitter), "also the fixed set of box jitters")(
+      "sweep", po::bool_switch(&do_sweep), "also ours' (gamma, sigma_u, sigma_v) grid, learn part")(
+      "tune-peers", po::bool_switch(&tune_peers), "also the peers' parameter grids, learn part");
+  po::variables_map values;
+  po::store(po::parse_command_line(argc, argv, options), values);
+  if (values.count("help")) {
+    std::cout << options << "\n";
+    return 0;
+  }
+  po::notify(values);
+  pcl::console::setVerbosityLevel(pcl::console::L_ERROR);  // PCL's GrabCut logs every pass
+  if (suite != "synthetic" && suite != "osd" && suite != "psb")
+    throw Error("--suite must be synthetic, osd or psb (got '" + suite + "')");
+  if (data.empty() || out.empty()) throw Error("--data and --out are required");
+  std::set<std::string> only;
+  {
+    std::stringstream list(method_list);
+    std::string item;
+    while (std::getline(list, item, ','))
+      if (!item.empty()) only.insert(item);
+  }
+  std::filesystem::create_directories(out);
+  if (!std::filesystem::is_directory(out)) throw Error(out + ": cannot create the folder");
+
+  Evaluator evaluator{suite, {}, {}};
+  std::vector<NamedMethod> methods;
+  for (auto& m : protocolMethods(suite))
+    if (selected(only, m.name)) methods.push_back(m);
+  std::vector<NamedMethod> grid;
+  if (do_sweep) grid = sweepMethods();
+  if (tune_peers)
+    for (auto& m : tunePeerMethods()) grid.push_back(m);
+  const std::vector<Jitter> jitters = jitterSet();
+
+  auto runCases = [&](const std::vector<Case>& cases) {
+    for (const Case& c : cases) {
+      for (const NamedMethod& m : methods) {
+        evaluator.run(c, m, "box", c.box);
+        const bool ours_or_floor = m.name == "grabcut3d" || m.name == "box_only";
+        if (ours_or_floor && !c.two_views.empty()) evaluator.run(c, m, "two_views", c.two_views);
+        if (ours_or_floor && !c.depth.empty()) evaluator.run(c, m, "depth", c.depth);
+        if ((m.name == "grabcut3d" || m.name == "pcl_lccp") && !c.tight.empty())
+          evaluator.run(c, m, "tight", c.tight);
+        if (jitter && (ours_or_floor || m.name == "pcl_lccp" || m.name == "pcl_mincut"))
+          for (std::size_t j = 0; j < jitters.size(); ++j)
+            evaluator.run(
+                c, m, "jitter" + std::to_string(j),
+                {jitterBox(c.box.front(), jitters[j].du, jitters[j].dv, jitters[j].scale)});
+      }
+      if (c.scene->split == "learn")
+        for (const NamedMethod& m : grid) evaluator.run(c, m, "box", c.box, false);
+      if (!grid.empty()) writeSweep(out, evaluator.sweep);
+    }
+  };
+
+  std::vector<ModelRow> models;
+  if (suite == "synthetic") {
+    loadSyntheticSuite(data, [&](std::vector<Case>& cases) { runCases(cases); });
+  } else if (suite == "osd") {
+    loadOsdSuite(data, [&](std::vector<Case>& cases) { runCases(cases); });
+  } else {
+    loadPsbSuite(
+        data, [&](std::vector<Case>& cases, const std::vector<std::vector<std::int32_t>>& humans) {
+          const Scene& scene = *cases.front().scene;
+          for (const NamedMethod& m : methods) {
+            std::vector<std::vector<std::uint8_t>> claims;
+            const std::size_t first_row = evaluator.rows.size();
+            for (const Case& c : cases) claims.push_back(evaluator.run(c, m, "box", c.box));
+            ModelRow row{scene.name, m.name, int(cases.size()), int(humans.size())};
+            for (std::size_t r = first_row; r < evaluator.rows.size(); ++r)
+              row.seconds += evaluator.rows[r].seconds;
+            const std::vector<std::int32_t> assembled =
+                assembleParts(claims, scene.graph->numNodes(), std::int32_t(claims.size()));
+            const SegmentationComparison s =
+                compareSegmentation(scene.mesh, scene.graph->areas, assembled, humans);
+            row.pri = s.pri, row.npri = s.npri, row.rand_index = s.rand_index;
+            row.cut_discrepancy = s.cut_discrepancy, row.hamming = s.hamming;
+            row.hamming_rm = s.hamming_rm, row.hamming_rf = s.hamming_rf, row.gce = s.gce,
+            row.lce = s.lce;
+            std::cerr << "[psb] model " << scene.name << " " << m.name << ": 3D-PRI " << std::fixed
+                      << std::setprecision(3) << s.pri << ", 3D-NPRI " << s.npri << "\n";
+            models.push_back(row);
+          }
+        });
+  }
+  if (evaluator.rows.empty()) throw Error(data + ": no case to evaluate");
+  writeCaseRows(out, evaluator.rows);
+  if (!models.empty()) writeModelRows(out, models);
+  writeSummary(out, suite, summarize(evaluator.rows, models));
+  writeSortedIouPlot(out, evaluator.rows);
+  std::cerr << "grabcut3d_eval: " << evaluator.rows.size() << " rows written to " << out << "\n";
+  return 0;
+} catch (const std::exception& error) {
+  std::cerr << "grabcut3d_eval: " << error.what() << "\n";
+  return 2;
+}
