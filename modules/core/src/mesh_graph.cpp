@@ -53,6 +53,17 @@ void faceGeometry(const MeshArrays& mesh, std::int32_t f, Eigen::Vector3d& centr
                   Eigen::Vector3d& normal, double& area) {
   const std::int64_t begin = mesh.face_offsets[f], end = mesh.face_offsets[f + 1];
   const Eigen::Vector3d origin = mesh.points[mesh.face_vertices[begin]].cast<double>();
+  if (end - begin == 3) {
+    // Triangles, nearly every face: Newell's sum and the fan reduce to one cross product.
+    const Eigen::Vector3d a = mesh.points[mesh.face_vertices[begin + 1]].cast<double>() - origin;
+    const Eigen::Vector3d b = mesh.points[mesh.face_vertices[begin + 2]].cast<double>() - origin;
+    const Eigen::Vector3d cross = a.cross(b);
+    const double length = cross.norm();
+    area = 0.5 * length;
+    normal = length > 0.0 ? Eigen::Vector3d(cross / length) : Eigen::Vector3d::Zero();
+    centroid = origin + (a + b) / 3.0;
+    return;
+  }
   Eigen::Vector3d newell = Eigen::Vector3d::Zero();
   Eigen::Vector3d weighted = Eigen::Vector3d::Zero();
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
@@ -85,6 +96,13 @@ struct HalfEdge {
 };
 
 }  // namespace
+
+Eigen::Vector3d faceCentroid(const MeshArrays& mesh, std::int32_t face) {
+  Eigen::Vector3d centroid, normal;
+  double area;
+  faceGeometry(mesh, face, centroid, normal, area);
+  return centroid;
+}
 
 std::vector<Eigen::Vector3d> faceCentroids(const MeshArrays& mesh) {
   validateMesh(mesh, nullptr);

@@ -49,6 +49,12 @@ class FlowNetwork {
     // flow restarts.
     flow_.setReuse(false);
     boundary_capacity_.assign(graph_node_.size(), 0.0);
+    std::size_t inner_links = 0;
+    for (std::int32_t i : graph_node_) {
+      for (std::int64_t k = graph.offsets[i]; k < graph.offsets[i + 1]; ++k)
+        inner_links += flow_node_[graph.neighbors[k]] >= 0;
+    }
+    flow_.reserveEdges(inner_links / 2);
     for (std::int32_t i : graph_node_) {
       for (std::int64_t k = graph.offsets[i]; k < graph.offsets[i + 1]; ++k) {
         const std::int32_t j = graph.neighbors[k];

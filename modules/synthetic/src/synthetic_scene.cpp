@@ -448,26 +448,8 @@ std::int64_t extractSurface(const Solids& solids, double voxel, MeshArrays* mesh
   return triangles;
 }
 
-// The centroid of a triangle exactly as buildFaceGraph computes it (the area-weighted fan
-// formula, operation for operation), so prompts built from these centroids hold the graph's
-// node positions to the last bit.
-Eigen::Vector3d faceCentroid(const MeshArrays& mesh, std::int32_t f) {
-  const std::int64_t begin = mesh.face_offsets[f];
-  const Eigen::Vector3d origin = mesh.points[mesh.face_vertices[begin]].cast<double>();
-  const Eigen::Vector3d a = mesh.points[mesh.face_vertices[begin + 1]].cast<double>() - origin;
-  const Eigen::Vector3d b = mesh.points[mesh.face_vertices[begin + 2]].cast<double>() - origin;
-  Eigen::Vector3d weighted = Eigen::Vector3d::Zero();
-  double fan_area = 0.0;
-  const double triangle = 0.5 * a.cross(b).norm();
-  weighted += triangle * (a + b) / 3.0;
-  fan_area += triangle;
-  if (fan_area > 0.0) return origin + Eigen::Vector3d(weighted / fan_area);
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  mean += Eigen::Vector3d::Zero();
-  mean += a;
-  mean += b;
-  return origin + Eigen::Vector3d(mean / 3.0);
-}
+// Face centroids come from the core's faceCentroid, the very function the graph builder uses,
+// so prompts built from them hold the graph's node positions to the last bit.
 
 //---------------------------------------------------------------------------------------------
 // Cameras and boxes.

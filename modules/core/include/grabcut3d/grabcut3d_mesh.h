@@ -30,9 +30,9 @@ namespace grabcut3d {
 /// (the rest is hard background), so the cost follows the box, not the scene: the mesh is read
 /// into flat arrays once per input, and each segment() builds the graph of the box region only.
 /// The labels are those of the whole-mesh graph (setRestrictToBoxRegion(false)); see
-/// docs/performance.md for why, and for the one exception (orientation repair of inconsistently
-/// wound meshes is decided within the region). Errors (no input, no boxes, bad parameters, a
-/// malformed mesh) throw grabcut3d::Error with a message naming the problem.
+/// the README ("Only the box region is computed") for why, and for the one exception (orientation
+/// repair of inconsistently wound meshes is decided within the region). Errors (no input, no boxes,
+/// bad parameters, a malformed mesh) throw grabcut3d::Error with a message naming the problem.
 class GrabCut3DMesh {
  public:
   using Ptr = std::shared_ptr<GrabCut3DMesh>;

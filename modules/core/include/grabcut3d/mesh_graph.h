@@ -57,8 +57,9 @@ SurfaceGraph buildFaceGraph(const MeshArrays& mesh, const std::vector<std::int32
                             MeshTopologyReport* report = nullptr);
 
 /// The centroid of every face, as buildFaceGraph computes them (for the frustum test before any
-/// graph exists).
+/// graph exists); faceCentroid: one face, unchecked.
 std::vector<Eigen::Vector3d> faceCentroids(const MeshArrays& mesh);
+Eigen::Vector3d faceCentroid(const MeshArrays& mesh, std::int32_t face);
 
 /// The faces of `core` (one entry per face) and every face sharing an edge with one of them, in
 /// increasing order: the only faces a segmentation of `core` can involve. A few faces that share
