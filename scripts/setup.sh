@@ -9,7 +9,10 @@ packages=(
   libboost-dev libboost-graph-dev libboost-program-options-dev
   nlohmann-json3-dev
   googletest libgtest-dev
-  xvfb xauth
+  # The viewer and `grabcut3d render`: VTK 9.1 of Debian renders through GLX only, so without a
+  # display they run under xvfb-run, whose GLX is Mesa's software OpenGL (llvmpipe); Xlib to
+  # check for a display first.
+  xvfb xauth libgl1-mesa-dri libglx-mesa0 libx11-dev
 )
 
 missing=()

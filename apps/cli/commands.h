@@ -10,5 +10,6 @@ namespace grabcut3d::cli {
 /// as grabcut3d::Error.
 int runSegment(const std::vector<std::string>& arguments);
 int runGenerate(const std::vector<std::string>& arguments);
+int runRender(const std::vector<std::string>& arguments);
 
 }  // namespace grabcut3d::cli

@@ -19,6 +19,7 @@ constexpr const char* kUsage =
     "commands:\n"
     "  segment    segment a mesh with the boxes of a prompt file\n"
     "  generate   write a synthetic scene with ground truth and one prompt per object\n"
+    "  render     draw a scene, its segmentation and its boxes into a PNG (needs X or xvfb-run)\n"
     "\n"
     "Run 'grabcut3d COMMAND --help' for the options of a command.\n";
 
@@ -38,6 +39,7 @@ int main(int argc, char** argv) {
   try {
     if (command == "segment") return grabcut3d::cli::runSegment(arguments);
     if (command == "generate") return grabcut3d::cli::runGenerate(arguments);
+    if (command == "render") return grabcut3d::cli::runRender(arguments);
     std::cerr << "grabcut3d: unknown command '" << command << "'\n\n" << kUsage;
     return 2;
   } catch (const grabcut3d::Error& error) {

@@ -30,6 +30,9 @@
 #include "grabcut3d/io.h"
 #include "grabcut3d/vtk_camera.h"
 
+// Last: Xlib defines macros (None, Status, ...) that clash with VTK and Eigen names.
+#include <X11/Xlib.h>
+
 namespace grabcut3d {
 
 namespace {
@@ -309,12 +312,17 @@ void writeWindowPNG(vtkRenderWindow* window, const std::string& path) {
   });
 }
 
-void requireDisplay(const std::string& what) {
+void requireDisplay() {
   const char* display = std::getenv("DISPLAY");
-  if (display && *display) return;
-  throw Error(what +
-              ": no X display (DISPLAY is not set); VTK 9.1 of Debian renders through GLX, "
-              "even offscreen: run it under xvfb-run -a");
+  const std::string advice =
+      "VTK 9.1 of Debian renders through GLX, even offscreen: run it under xvfb-run -a";
+  if (!display || !*display) throw Error("no X display (DISPLAY is not set); " + advice);
+  // VTK aborts the process when it cannot connect: try first, and fail with a message.
+  Display* connection = XOpenDisplay(nullptr);
+  if (!connection) {
+    throw Error("cannot connect to the X display '" + std::string(display) + "'; " + advice);
+  }
+  XCloseDisplay(connection);
 }
 
 }  // namespace grabcut3d

@@ -76,8 +76,8 @@ class SceneView {
 /// path when it cannot be written.
 void writeWindowPNG(vtkRenderWindow* window, const std::string& path);
 
-/// Throws Error unless an X display is set (VTK 9.1 of Debian renders through GLX only, even
-/// offscreen): the message suggests xvfb-run -a.
-void requireDisplay(const std::string& what);
+/// Throws Error unless an X display is set and reachable (VTK 9.1 of Debian renders through GLX
+/// only, even offscreen, and aborts the process without one): the message suggests xvfb-run -a.
+void requireDisplay();
 
 }  // namespace grabcut3d

@@ -1,0 +1,403 @@
+// grabcut3d_viewer and grabcut3d render run as a user runs them, under an X display (ctest runs
+// this under xvfb-run): a replayed rubber-band drag extracts an object of a generated scene and
+// saves a prompt that `grabcut3d segment` reproduces; screenshots show the object in its colour
+// where its faces project, and the box outline on the rectangle.
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <vtkCellLocator.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPNGReader.h>
+#include <vtkPolyData.h>
+
+#include "grabcut3d/binary_scores.h"
+#include "grabcut3d/io.h"
+#include "grabcut3d/mesh_conversion.h"
+#include "grabcut3d/prompt_io.h"
+#include "grabcut3d/scene_view.h"
+#include "grabcut3d/synthetic_scene.h"
+
+namespace grabcut3d {
+namespace {
+
+const std::string kViewer = GRABCUT3D_VIEWER_EXE;
+const std::string kCli = GRABCUT3D_CLI_EXE;
+
+std::string readText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+bool exists(const std::string& path) {
+  return ::access(path.c_str(), F_OK) == 0;
+}
+
+/// Runs a shell command with stdout and stderr into `log`; its exit status.
+int run(const std::string& command, const std::string& log) {
+  const int status = std::system((command + " > '" + log + "' 2>&1").c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+/// A generated scene (3 objects, back wall) in a fresh folder, written as the CLI reads it.
+class ViewerApps : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    char pattern[] = "/tmp/grabcut3d_viewer_test_XXXXXX";
+    ASSERT_NE(::mkdtemp(pattern), nullptr);
+    folder_ = pattern;
+    SyntheticSceneSpec spec;
+    spec.target_faces = 30000;
+    spec.num_objects = 3;
+    spec.seed = 4;
+    spec.noise = 0.1;
+    scene_ = new SyntheticScene(generateSyntheticScene(spec));
+    saveMeshPLY(folder_ + "/scene.ply", polygonMeshFromArrays(scene_->mesh));
+    writePrompt(folder_ + "/object_1.prompt.json", {scene_->objects[0].loose_box});
+  }
+  static void TearDownTestSuite() {
+    delete scene_;
+    if (::testing::UnitTest::GetInstance()->Passed()) {
+      std::system(("rm -rf '" + folder_ + "'").c_str());
+    }
+  }
+
+  static std::vector<std::uint8_t> truthOf(int object) {
+    std::vector<std::uint8_t> mask(scene_->face_labels.size());
+    for (std::size_t f = 0; f < mask.size(); ++f) mask[f] = scene_->face_labels[f] == object;
+    return mask;
+  }
+  static std::vector<std::uint8_t> readMask(const std::string& path) {
+    const std::vector<std::int32_t> labels = readLabels(path, scene_->mesh.numFaces());
+    return std::vector<std::uint8_t>(labels.begin(), labels.end());
+  }
+
+  static std::string folder_;
+  static SyntheticScene* scene_;
+};
+std::string ViewerApps::folder_;
+SyntheticScene* ViewerApps::scene_ = nullptr;
+
+/// vtkInteractorEventRecorder's log format (StreamVersion 1.1): event x y modifiers keycode
+/// repeat keysym, positions in VTK's pixel indices (from the bottom-left).
+struct EventLog {
+  std::ostringstream text;
+  EventLog() { text << "# StreamVersion 1.1\n"; }
+  void key(char key) {
+    const int code = key;
+    text << "KeyPressEvent 10 10 0 " << code << " 1 " << key << "\n";
+    text << "CharEvent 10 10 0 " << code << " 1 " << key << "\n";
+    text << "KeyReleaseEvent 10 10 0 " << code << " 1 " << key << "\n";
+  }
+  /// b, then a left-button drag from (x0, y0) to (x1, y1) in ten moves.
+  void boxDrag(int x0, int y0, int x1, int y1) {
+    key('b');
+    text << "MouseMoveEvent " << x0 << " " << y0 << " 0 0 0 0\n";
+    text << "LeftButtonPressEvent " << x0 << " " << y0 << " 0 0 0 0\n";
+    for (int step = 1; step <= 10; ++step) {
+      text << "MouseMoveEvent " << x0 + (x1 - x0) * step / 10 << " " << y0 + (y1 - y0) * step / 10
+           << " 0 0 0 0\n";
+    }
+    text << "LeftButtonReleaseEvent " << x1 << " " << y1 << " 0 0 0 0\n";
+  }
+  void write(const std::string& path) const { writeTextFileAtomically(path, text.str()); }
+};
+
+/// The event positions of a drag whose rectangle holds `rect` (rounded outwards).
+struct Drag {
+  int x0, y0, x1, y1;
+  explicit Drag(const BoxPrompt& box) {
+    const int height = box.camera.height;
+    x0 = static_cast<int>(std::floor(box.rect.u_min));
+    x1 = static_cast<int>(std::ceil(box.rect.u_max));
+    y0 = height - 1 - static_cast<int>(std::floor(box.rect.v_min));
+    y1 = height - 1 - static_cast<int>(std::ceil(box.rect.v_max));
+  }
+  PixelRect rect(int height) const {
+    return {double(x0), double(height - 1 - y0), double(x1), double(height - 1 - y1)};
+  }
+};
+
+void expectSameCamera(const PinholeCamera& a, const PinholeCamera& b) {
+  EXPECT_EQ(a.width, b.width);
+  EXPECT_EQ(a.height, b.height);
+  EXPECT_NEAR(a.fx, b.fx, 1e-9);
+  EXPECT_NEAR(a.fy, b.fy, 1e-9);
+  EXPECT_NEAR(a.cx, b.cx, 1e-9);
+  EXPECT_NEAR(a.cy, b.cy, 1e-9);
+  EXPECT_LT((a.world_to_camera - b.world_to_camera).cwiseAbs().maxCoeff(), 1e-9);
+}
+
+TEST_F(ViewerApps, ReplayedRubberBandExtractsTheObjectAndTheSavedPromptReproducesIt) {
+  const std::string out = folder_ + "/replay";
+  ASSERT_EQ(::mkdir(out.c_str(), 0755), 0);
+  const BoxPrompt& loose = scene_->objects[0].loose_box;
+  const Drag drag(loose);
+  EventLog events;
+  events.boxDrag(drag.x0, drag.y0, drag.x1, drag.y1);
+  events.key('s');
+  events.write(out + "/events.log");
+
+  ASSERT_EQ(
+      run(kViewer + " '" + folder_ + "/scene.ply' --view '" + folder_ +
+              "/object_1.prompt.json' --replay '" + out + "/events.log' --out '" + out + "' --exit",
+          out + "/viewer.log"),
+      0)
+      << readText(out + "/viewer.log");
+
+  // The saved prompt: the dragged rectangle, seen through the view's camera.
+  const std::vector<BoxPrompt> saved = readPrompt(out + "/object.prompt.json");
+  ASSERT_EQ(saved.size(), 1u);
+  expectSameCamera(saved[0].camera, loose.camera);
+  const PixelRect expected = drag.rect(loose.camera.height);
+  EXPECT_EQ(saved[0].rect.u_min, expected.u_min);
+  EXPECT_EQ(saved[0].rect.v_min, expected.v_min);
+  EXPECT_EQ(saved[0].rect.u_max, expected.u_max);
+  EXPECT_EQ(saved[0].rect.v_max, expected.v_max);
+  EXPECT_FALSE(saved[0].depth);
+
+  // The saved labels find the object; the mesh holds exactly the object's faces.
+  const std::vector<std::uint8_t> labels = readMask(out + "/object.labels.txt");
+  const double iou = scoreBinary(labels, truthOf(1)).iou();
+  EXPECT_GE(iou, 0.9);
+  std::int64_t object_faces = 0;
+  for (std::uint8_t label : labels) object_faces += label;
+  EXPECT_EQ(static_cast<std::int64_t>(loadMesh(out + "/object.ply").polygons.size()), object_faces);
+
+  // `grabcut3d segment` with the saved prompt gives the very same labels file.
+  ASSERT_EQ(run(kCli + " segment --mesh '" + folder_ + "/scene.ply' --prompt '" + out +
+                    "/object.prompt.json' --labels '" + out + "/cli.labels.txt'",
+                out + "/cli.log"),
+            0)
+      << readText(out + "/cli.log");
+  EXPECT_EQ(readText(out + "/cli.labels.txt"), readText(out + "/object.labels.txt"));
+  std::cout << "replayed box: IoU " << iou << ", " << object_faces << " object faces\n";
+}
+
+TEST_F(ViewerApps, SecondBoxUndoAndDepthRangeKeepTheSavedPromptReproducible) {
+  const std::string out = folder_ + "/undo";
+  ASSERT_EQ(::mkdir(out.c_str(), 0755), 0);
+  const BoxPrompt& loose = scene_->objects[0].loose_box;
+  const Drag wide(loose), tight(scene_->objects[0].tight_box);
+  EventLog events;
+  events.boxDrag(wide.x0, wide.y0, wide.x1, wide.y1);
+  events.boxDrag(tight.x0, tight.y0, tight.x1, tight.y1);
+  events.key('u');  // back to the wide box alone
+  events.key('d');  // depth range on
+  events.key('s');
+  events.write(out + "/events.log");
+  ASSERT_EQ(
+      run(kViewer + " '" + folder_ + "/scene.ply' --view '" + folder_ +
+              "/object_1.prompt.json' --replay '" + out + "/events.log' --out '" + out + "' --exit",
+          out + "/viewer.log"),
+      0)
+      << readText(out + "/viewer.log");
+  const std::string log = readText(out + "/viewer.log");
+  EXPECT_NE(log.find("2 boxes |"), std::string::npos) << log;
+  EXPECT_NE(log.find("1 box (depth) |"), std::string::npos) << log;
+
+  const std::vector<BoxPrompt> saved = readPrompt(out + "/object.prompt.json");
+  ASSERT_EQ(saved.size(), 1u);
+  EXPECT_EQ(saved[0].rect.u_max, wide.rect(loose.camera.height).u_max);
+  ASSERT_TRUE(saved[0].depth);
+  // The depth span of the visible surface under the box, around the object's depth.
+  const double object_depth = loose.camera.toCamera(scene_->objects[0].centre).z();
+  EXPECT_LT(saved[0].depth->first, object_depth);
+  EXPECT_GT(saved[0].depth->second, object_depth);
+
+  const std::vector<std::uint8_t> labels = readMask(out + "/object.labels.txt");
+  EXPECT_GE(scoreBinary(labels, truthOf(1)).iou(), 0.9);
+  ASSERT_EQ(run(kCli + " segment --mesh '" + folder_ + "/scene.ply' --prompt '" + out +
+                    "/object.prompt.json' --labels '" + out + "/cli.labels.txt'",
+                out + "/cli.log"),
+            0)
+      << readText(out + "/cli.log");
+  EXPECT_EQ(readText(out + "/cli.labels.txt"), readText(out + "/object.labels.txt"));
+}
+
+/// A PNG's pixels, addressed by library pixel (u right, v down).
+struct Image {
+  vtkNew<vtkPNGReader> reader;
+  int width = 0, height = 0;
+  explicit Image(const std::string& path) {
+    reader->SetFileName(path.c_str());
+    reader->Update();
+    const int* dims = reader->GetOutput()->GetDimensions();
+    width = dims[0];
+    height = dims[1];
+  }
+  Rgb at(int u, int v) const {  // vtkImageData counts rows from the bottom
+    auto* pixel =
+        static_cast<unsigned char*>(reader->GetOutput()->GetScalarPointer(u, height - 1 - v, 0));
+    return {pixel[0], pixel[1], pixel[2]};
+  }
+};
+
+/// The lit kObjectColour (orange): red dominates, blue is nearly absent. The dimmed grey, the
+/// background and the box colours (cyan, magenta, green, yellow) all fail it.
+bool objectColoured(const Rgb& c) {
+  return c[0] > 60 && c[0] > 1.8 * c[1] && c[0] > 3.0 * c[2];
+}
+bool boxColoured(const Rgb& c) {
+  return c[0] < 90 && c[1] > 140 && c[2] > 160;
+}  // cyan
+
+/// Checks an image rendered through `box`'s camera with `labels`: the pixel of every object
+/// face centroid not hidden behind a face of the rest is object-coloured, nothing
+/// object-coloured lies outside the rectangle (plus a few pixels), and the rectangle's border
+/// is drawn in the first box colour.
+void checkRender(const std::string& path, const BoxPrompt& box, const SyntheticScene& scene,
+                 const std::vector<std::uint8_t>& labels) {
+  const Image image(path);
+  ASSERT_EQ(image.width, box.camera.width);
+  ASSERT_EQ(image.height, box.camera.height);
+  const MeshArrays& mesh = scene.mesh;
+  vtkSmartPointer<vtkPolyData> polydata = polyDataFromPolygonMesh(polygonMeshFromArrays(mesh));
+  vtkNew<vtkCellLocator> locator;
+  locator->SetDataSet(polydata);
+  locator->BuildLocator();
+  const Eigen::Vector3d eye = box.camera.centre();
+  int hits = 0, total = 0, hidden = 0;
+  for (std::int32_t f = 0; f < mesh.numFaces(); ++f) {
+    if (!labels[f]) continue;
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    for (std::int64_t k = mesh.face_offsets[f]; k < mesh.face_offsets[f + 1]; ++k)
+      centroid += mesh.points[mesh.face_vertices[k]].cast<double>();
+    centroid /= double(mesh.face_offsets[f + 1] - mesh.face_offsets[f]);
+    // The first face on the line of sight: another object face (the object's front) still
+    // shows orange; a face of the rest (an object in front) hides it.
+    double start[3] = {eye.x(), eye.y(), eye.z()},
+           end[3] = {centroid.x(), centroid.y(), centroid.z()};
+    double t = 0.0, x[3], pcoords[3];
+    int sub_id = 0;
+    vtkIdType cell = -1;
+    if (locator->IntersectWithLine(start, end, 1e-9, t, x, pcoords, sub_id, cell) && cell >= 0 &&
+        cell != f && !labels[cell]) {
+      ++hidden;
+      continue;
+    }
+    const Eigen::Vector2d pixel = box.camera.project(box.camera.toCamera(centroid));
+    ++total;
+    hits += objectColoured(image.at(int(std::lround(pixel.x())), int(std::lround(pixel.y()))));
+  }
+  ASSERT_GT(total, 100);
+  EXPECT_GE(hits, 0.95 * total) << hits << " of " << total << " visible object faces look orange ("
+                                << hidden << " hidden)";
+  std::cout << path << ": " << hits << " of " << total << " visible object faces orange, " << hidden
+            << " hidden\n";
+
+  constexpr int kMargin = 6;
+  int outside = 0;
+  for (int v = 0; v < image.height; ++v) {
+    for (int u = 0; u < image.width; ++u) {
+      const bool inside = u >= box.rect.u_min - kMargin && u <= box.rect.u_max + kMargin &&
+                          v >= box.rect.v_min - kMargin && v <= box.rect.v_max + kMargin;
+      if (!inside) outside += objectColoured(image.at(u, v));
+    }
+  }
+  EXPECT_EQ(outside, 0) << "object-coloured pixels outside the box";
+
+  // The outline: every border pixel of the rectangle is box-coloured within one pixel.
+  int border = 0, drawn = 0;
+  auto near_box_colour = [&](int u, int v) {
+    for (int du = -1; du <= 1; ++du)
+      for (int dv = -1; dv <= 1; ++dv)
+        if (boxColoured(image.at(u + du, v + dv))) return true;
+    return false;
+  };
+  const int u0 = int(std::lround(box.rect.u_min)), u1 = int(std::lround(box.rect.u_max));
+  const int v0 = int(std::lround(box.rect.v_min)), v1 = int(std::lround(box.rect.v_max));
+  for (int u = u0 + 2; u <= u1 - 2; ++u) {
+    border += 2;
+    drawn += near_box_colour(u, v0) + near_box_colour(u, v1);
+  }
+  for (int v = v0 + 2; v <= v1 - 2; ++v) {
+    border += 2;
+    drawn += near_box_colour(u0, v) + near_box_colour(u1, v);
+  }
+  EXPECT_GE(drawn, 0.97 * border) << drawn << " of " << border << " border pixels drawn";
+}
+
+TEST_F(ViewerApps, ScreenshotAndRenderShowTheObjectWhereItProjectsAndTheBoxOutline) {
+  const std::string out = folder_ + "/shots";
+  ASSERT_EQ(::mkdir(out.c_str(), 0755), 0);
+  const std::string scene = "'" + folder_ + "/scene.ply'";
+  const std::string prompt = "'" + folder_ + "/object_1.prompt.json'";
+  ASSERT_EQ(run(kCli + " segment --mesh " + scene + " --prompt " + prompt + " --labels '" + out +
+                    "/labels.txt'",
+                out + "/segment.log"),
+            0);
+  const std::vector<std::uint8_t> labels = readMask(out + "/labels.txt");
+  const BoxPrompt& box = scene_->objects[0].loose_box;
+
+  ASSERT_EQ(run(kViewer + " " + scene + " --prompt " + prompt + " --screenshot '" + out +
+                    "/viewer.png' --exit",
+                out + "/viewer.log"),
+            0)
+      << readText(out + "/viewer.log");
+  checkRender(out + "/viewer.png", box, *scene_, labels);
+
+  ASSERT_EQ(run(kCli + " render --mesh " + scene + " --labels '" + out + "/labels.txt' --prompt " +
+                    prompt + " --png '" + out + "/render.png'",
+                out + "/render.log"),
+            0)
+      << readText(out + "/render.log");
+  checkRender(out + "/render.png", box, *scene_, labels);
+
+  // The whole scene from the front: the object is there, in a 1024 x 768 image.
+  ASSERT_EQ(run(kCli + " render --mesh " + scene + " --labels '" + out + "/labels.txt' --prompt " +
+                    prompt + " --camera fit --png '" + out + "/fit.png'",
+                out + "/fit.log"),
+            0)
+      << readText(out + "/fit.log");
+  const Image fit(out + "/fit.png");
+  ASSERT_EQ(fit.width, 1024);
+  ASSERT_EQ(fit.height, 768);
+  int orange = 0;
+  for (int v = 0; v < fit.height; ++v)
+    for (int u = 0; u < fit.width; ++u) orange += objectColoured(fit.at(u, v));
+  EXPECT_GT(orange, 500);
+}
+
+TEST_F(ViewerApps, BadInputExitsWithStatusTwoNamingTheProblemAndWritesNothing) {
+  const std::string out = folder_ + "/bad";
+  ASSERT_EQ(::mkdir(out.c_str(), 0755), 0);
+  const std::string scene = "'" + folder_ + "/scene.ply'";
+  const std::string png = "'" + out + "/never.png'";
+  writeTextFileAtomically(out + "/short.txt", "1\n0\n1\n");
+  struct Case {
+    std::string command, phrase;
+  };
+  const std::vector<Case> cases = {
+      {kCli + " render --mesh " + scene + " --labels '" + out + "/missing.txt' --png " + png,
+       "missing.txt"},
+      {kCli + " render --mesh " + scene + " --labels '" + out + "/short.txt' --png " + png,
+       "short.txt"},
+      {kCli + " render --mesh " + scene + " --camera from-prompt --png " + png, "needs --prompt"},
+      {kCli + " render --mesh '" + out + "/none.ply' --png " + png, "none.ply"},
+      {"env -u DISPLAY " + kCli + " render --mesh " + scene + " --png " + png, "xvfb-run"},
+      {kViewer + " '" + out + "/none.ply' --screenshot " + png + " --exit", "none.ply"},
+      {kViewer + " " + scene + " --replay '" + out + "/none.log' --exit", "none.log"},
+      {"env -u DISPLAY " + kViewer + " " + scene + " --screenshot " + png + " --exit", "xvfb-run"},
+  };
+  for (const Case& c : cases) {
+    EXPECT_EQ(run(c.command, out + "/err.log"), 2) << c.command;
+    EXPECT_NE(readText(out + "/err.log").find(c.phrase), std::string::npos)
+        << c.command << ": " << readText(out + "/err.log");
+  }
+  EXPECT_FALSE(exists(out + "/never.png"));
+}
+
+}  // namespace
+}  // namespace grabcut3d
