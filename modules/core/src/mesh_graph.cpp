@@ -17,7 +17,13 @@ void MeshArrays::addFace(std::initializer_list<std::int32_t> vertices) {
 
 namespace {
 
-// `faces`: the subset to check, in increasing order; nullptr checks every face.
+[[noreturn]] void throwNotFinite(std::int32_t vertex) {
+  throw Error("mesh: vertex " + std::to_string(vertex) +
+              " has a non-finite coordinate (NaN or infinity); expected finite x, y, z");
+}
+
+// `faces`: the subset to check, in increasing order; nullptr checks every face (and then every
+// vertex, used or not, once).
 void validateMesh(const MeshArrays& mesh, const std::vector<std::int32_t>* faces) {
   if (mesh.face_offsets.empty() || mesh.face_offsets.front() != 0 ||
       mesh.face_offsets.back() != static_cast<std::int64_t>(mesh.face_vertices.size())) {
@@ -40,10 +46,12 @@ void validateMesh(const MeshArrays& mesh, const std::vector<std::int32_t>* faces
         throw Error("mesh: face " + std::to_string(f) + " names vertex " + std::to_string(v) +
                     ", outside the " + std::to_string(mesh.numPoints()) + " vertices");
       }
-      if (!mesh.points[v].allFinite()) {
-        throw Error("mesh: vertex " + std::to_string(v) +
-                    " has a non-finite coordinate (NaN or infinity); expected finite x, y, z");
-      }
+      if (faces && !mesh.points[v].allFinite()) throwNotFinite(v);
+    }
+  }
+  if (!faces) {
+    for (std::int32_t v = 0; v < mesh.numPoints(); ++v) {
+      if (!mesh.points[v].allFinite()) throwNotFinite(v);
     }
   }
 }
@@ -98,6 +106,14 @@ struct HalfEdge {
 }  // namespace
 
 Eigen::Vector3d faceCentroid(const MeshArrays& mesh, std::int32_t face) {
+  const std::int64_t begin = mesh.face_offsets[face];
+  if (mesh.face_offsets[face + 1] - begin == 3) {
+    // faceGeometry's triangle centroid, operation for operation, without the normal.
+    const Eigen::Vector3d origin = mesh.points[mesh.face_vertices[begin]].cast<double>();
+    const Eigen::Vector3d a = mesh.points[mesh.face_vertices[begin + 1]].cast<double>() - origin;
+    const Eigen::Vector3d b = mesh.points[mesh.face_vertices[begin + 2]].cast<double>() - origin;
+    return origin + (a + b) / 3.0;
+  }
   Eigen::Vector3d centroid, normal;
   double area;
   faceGeometry(mesh, face, centroid, normal, area);
@@ -107,10 +123,7 @@ Eigen::Vector3d faceCentroid(const MeshArrays& mesh, std::int32_t face) {
 std::vector<Eigen::Vector3d> faceCentroids(const MeshArrays& mesh) {
   validateMesh(mesh, nullptr);
   std::vector<Eigen::Vector3d> centroids(mesh.numFaces());
-  Eigen::Vector3d normal;
-  double area;
-  for (std::int32_t f = 0; f < mesh.numFaces(); ++f)
-    faceGeometry(mesh, f, centroids[f], normal, area);
+  for (std::int32_t f = 0; f < mesh.numFaces(); ++f) centroids[f] = faceCentroid(mesh, f);
   return centroids;
 }
 
