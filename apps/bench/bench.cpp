@@ -1,0 +1,359 @@
+// grabcut3d_bench (issue 5): for generated scenes of 10k to 10M faces and object 1's tight and
+// loose boxes, times every stage of GrabCut3DMesh against a paper-faithful baseline built from
+// VTK and Boost (baseline.h), on the same input and the same energy; measures the working
+// memory; and times our max-flow against Boost's and PCL's Boykov-Kolmogorov on the very same
+// networks. Writes bench.md, bench.json and bench.png to --out. See docs/benchmarks.md.
+
+#include <sys/utsname.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include <pcl/PointIndices.h>
+#include <vtkCellArray.h>
+#include <vtkIdTypeArray.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkSMPTools.h>
+#include <boost/program_options.hpp>
+
+#include "baseline.h"
+#include "flow_compare.h"
+#include "grabcut3d/error.h"
+#include "grabcut3d/grabcut3d_mesh.h"
+#include "grabcut3d/io.h"
+#include "grabcut3d/mesh_conversion.h"
+#include "grabcut3d/synthetic_scene.h"
+#include "measure.h"
+#include "report.h"
+
+namespace po = boost::program_options;
+using namespace grabcut3d;
+using namespace grabcut3d::bench;
+
+namespace {
+
+struct Size {
+  std::string label;
+  std::int64_t faces;
+};
+
+std::vector<Size> parseSizes(const std::string& text) {
+  std::vector<Size> sizes;
+  std::stringstream stream(text);
+  std::string item;
+  while (std::getline(stream, item, ',')) {
+    if (item.empty()) continue;
+    double scale = 1.0;
+    std::string number = item;
+    const char suffix = item.back();
+    if (suffix == 'k' || suffix == 'K') scale = 1e3, number.pop_back();
+    if (suffix == 'm' || suffix == 'M') scale = 1e6, number.pop_back();
+    std::size_t used = 0;
+    double value = 0;
+    try {
+      value = std::stod(number, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != number.size() || value <= 0)
+      throw Error("--sizes: '" + item + "' is not a size (e.g. 362k or 1M)");
+    sizes.push_back({item, static_cast<std::int64_t>(value * scale + 0.5)});
+  }
+  if (sizes.empty()) throw Error("--sizes: no sizes");
+  return sizes;
+}
+
+vtkSmartPointer<vtkPolyData> toPolyData(const MeshArrays& mesh) {
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToFloat();
+  points->SetNumberOfPoints(mesh.numPoints());
+  for (std::int32_t v = 0; v < mesh.numPoints(); ++v)
+    points->SetPoint(v, mesh.points[v].x(), mesh.points[v].y(), mesh.points[v].z());
+  vtkNew<vtkIdTypeArray> offsets, connectivity;
+  offsets->SetNumberOfValues(static_cast<vtkIdType>(mesh.face_offsets.size()));
+  for (std::size_t k = 0; k < mesh.face_offsets.size(); ++k)
+    offsets->SetValue(static_cast<vtkIdType>(k), mesh.face_offsets[k]);
+  connectivity->SetNumberOfValues(static_cast<vtkIdType>(mesh.face_vertices.size()));
+  for (std::size_t k = 0; k < mesh.face_vertices.size(); ++k)
+    connectivity->SetValue(static_cast<vtkIdType>(k), mesh.face_vertices[k]);
+  vtkNew<vtkCellArray> polys;
+  polys->SetData(offsets, connectivity);
+  auto polydata = vtkSmartPointer<vtkPolyData>::New();
+  polydata->SetPoints(points);
+  polydata->SetPolys(polys);
+  return polydata;
+}
+
+// The 1, 5 and 15 minute load averages: other work on the machine (builds) shows here.
+std::string loadAverage() {
+  std::ifstream file("/proc/loadavg");
+  double one = 0, five = 0, fifteen = 0;
+  file >> one >> five >> fifteen;
+  std::ostringstream text;
+  text << one << " " << five << " " << fifteen;
+  return text.str();
+}
+
+nlohmann::json describeMachine() {
+  nlohmann::json machine;
+  machine["nproc"] = static_cast<int>(::sysconf(_SC_NPROCESSORS_ONLN));
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(cpuinfo, line)) {
+    if (line.rfind("model name", 0) == 0) {
+      machine["cpu"] = line.substr(line.find(':') + 2);
+      break;
+    }
+  }
+  std::ifstream meminfo("/proc/meminfo");
+  while (std::getline(meminfo, line)) {
+    if (line.rfind("MemTotal:", 0) == 0) {
+      std::istringstream fields(line.substr(9));
+      double kib = 0;
+      fields >> kib;
+      std::ostringstream text;
+      text.precision(3);
+      text << kib / 1024.0 / 1024.0 << " GiB";
+      machine["memory"] = text.str();
+    }
+  }
+  utsname name{};
+  if (::uname(&name) == 0) machine["kernel"] = std::string(name.sysname) + " " + name.release;
+  machine["vtk_smp_backend_measured"] = vtkSMPTools::GetBackend();
+  machine["load_average_at_start"] = loadAverage();
+  return machine;
+}
+
+void writeOutputs(const std::vector<CaseRecord>& records, const nlohmann::json& machine,
+                  const std::string& out, bool plot, bool print) {
+  const nlohmann::json json = toJson(records, machine);
+  const std::string markdown = toMarkdown(records, machine);
+  writeTextFileAtomically(out + "/bench.json", json.dump(2) + "\n");
+  writeTextFileAtomically(out + "/bench.md", markdown);
+  if (print) std::cout << "\n" << markdown << std::flush;
+  if (plot) {
+    std::string message;
+    writePlot(json, out + "/bench.png", message);
+    std::cerr << message << "\n";
+  }
+}
+
+std::int64_t countDifferences(const std::vector<std::int32_t>& a,
+                              const std::vector<std::int32_t>& b, double& iou) {
+  std::vector<std::int32_t> common, either;
+  std::set_intersection(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(common));
+  std::set_union(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(either));
+  iou = either.empty() ? 1.0 : double(common.size()) / double(either.size());
+  return static_cast<std::int64_t>(either.size() - common.size());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) try {
+  std::string sizes_text = "10k,100k,362k,1M,3M,10M", out = "bench_out", input = "vtk";
+  std::string plot_from;
+  int repeat = 3, big_repeat = 1, seed = 1;
+  double big_from = 3e6;
+  bool quick = false, no_baseline = false, no_flow = false, no_plot = false;
+  po::options_description options(
+      "usage: grabcut3d_bench [--sizes LIST | --quick] [--repeat N] [--big-repeat N] "
+      "[--out DIR]\n\nScenes from the synthetic generator (object 1's tight and loose boxes); "
+      "ours, the paper-faithful baseline and the max-flow solvers side by side.\nRun it under "
+      "`xvfb-run -a` for the plot (VTK charts need a display).\n\noptions");
+  options.add_options()("help,h", "show this help")(
+      "sizes", po::value(&sizes_text)->default_value(sizes_text),
+      "scene sizes in faces, comma-separated (k = 1e3, M = 1e6)")("quick", po::bool_switch(&quick),
+                                                                  "only 10k,100k,362k")(
+      "repeat", po::value(&repeat)->default_value(repeat), "repetitions of every measurement")(
+      "big-repeat", po::value(&big_repeat)->default_value(big_repeat),
+      "repetitions of the baseline and of Boost's and PCL's max-flow on scenes of --big-from "
+      "faces or more (ours always gets --repeat)")(
+      "big-from", po::value(&big_from)->default_value(big_from), "see --big-repeat")(
+      "seed", po::value(&seed)->default_value(seed), "generator seed")(
+      "input", po::value(&input)->default_value(input),
+      "what ours is given: vtk (the same vtkPolyData as the baseline) or pcl (a "
+      "pcl::PolygonMesh)")("out", po::value(&out)->default_value(out),
+                           "output folder for bench.md, bench.json, bench.png")(
+      "no-baseline", po::bool_switch(&no_baseline), "skip the baseline pipeline")(
+      "no-flow", po::bool_switch(&no_flow), "skip the max-flow comparison")(
+      "no-plot", po::bool_switch(&no_plot), "do not draw the plot")(
+      "plot-from", po::value(&plot_from), "only draw the plot of an existing bench.json");
+  po::variables_map values;
+  po::store(po::parse_command_line(argc, argv, options), values);
+  if (values.count("help")) {
+    std::cout << options << "\n";
+    return 0;
+  }
+  po::notify(values);
+  if (repeat < 1 || big_repeat < 1) throw Error("--repeat and --big-repeat must be at least 1");
+  if (input != "vtk" && input != "pcl") throw Error("--input: vtk or pcl");
+  std::filesystem::create_directories(out);
+
+  if (!plot_from.empty()) {
+    std::ifstream file(plot_from);
+    if (!file) throw Error(plot_from + ": cannot be read");
+    const nlohmann::json report = nlohmann::json::parse(file);
+    std::string message;
+    const bool ok = writePlot(report, out + "/bench.png", message);
+    std::cerr << message << "\n";
+    return ok ? 0 : 1;
+  }
+
+  const std::vector<Size> sizes = parseSizes(quick ? "10k,100k,362k" : sizes_text);
+  configureAllocator();
+  const bool peak_ok = peakResetWorks();
+  std::cerr << "peak-RSS reset via /proc/self/clear_refs: " << (peak_ok ? "works" : "NOT working")
+            << "\n";
+  if (!peak_ok) throw Error("cannot measure the working memory: clear_refs does not reset VmHWM");
+  const std::string generator_backend = vtkSMPTools::GetBackend();
+  vtkSMPTools::SetBackend("Sequential");  // everything measured runs on one thread
+  nlohmann::json machine = describeMachine();
+  vtkSMPTools::SetBackend(generator_backend.c_str());
+  machine["command"] = [&] {
+    std::string command;
+    for (int a = 0; a < argc; ++a) command += (a ? " " : "") + std::string(argv[a]);
+    return command;
+  }();
+  machine["input"] = input;
+
+  const Parameters parameters;  // the defaults: keep_largest_component on, for both pipelines
+  std::vector<CaseRecord> records;
+  bool all_consistent = true;
+  for (const Size& size : sizes) {
+    Stopwatch watch;
+    SyntheticSceneSpec spec;
+    spec.target_faces = size.faces;
+    spec.seed = static_cast<std::uint32_t>(seed);
+    vtkSMPTools::SetBackend(generator_backend.c_str());
+    SyntheticScene scene = generateSyntheticScene(spec);
+    vtkSMPTools::SetBackend("Sequential");
+    vtkSmartPointer<vtkPolyData> polydata = toPolyData(scene.mesh);
+    pcl::PolygonMesh::Ptr pcl_mesh;
+    if (input == "pcl")
+      pcl_mesh = std::make_shared<pcl::PolygonMesh>(polygonMeshFromArrays(scene.mesh));
+    const std::int64_t faces = scene.mesh.numFaces();
+    std::cerr << "scene " << size.label << ": " << faces << " faces, generated in " << watch.lap()
+              << " s\n";
+    const bool big = double(faces) >= big_from;
+    const int baseline_repeat = big ? std::min(repeat, big_repeat) : repeat;
+    std::vector<Eigen::Vector3d> centroids;
+    if (!no_flow) centroids = faceCentroids(scene.mesh);
+    releaseFreeMemory();
+    const std::int64_t rss_loaded = statusBytes("VmRSS");
+
+    for (const char* box_name : {"tight", "loose"}) {
+      const SyntheticObject& object = scene.objects.at(0);
+      const std::vector<BoxPrompt> boxes = {std::string(box_name) == "tight" ? object.tight_box
+                                                                             : object.loose_box};
+      CaseRecord record;
+      record.size_label = size.label;
+      record.faces = faces;
+      record.box = box_name;
+      record.rss_loaded = rss_loaded;
+      std::vector<std::int32_t> ours_object, baseline_object;
+      for (int r = 0; r < repeat; ++r) {
+        ChildRun run = runInChild([&](Buffer& out) {
+          Stopwatch total;
+          GrabCut3DMesh grabcut;
+          if (pcl_mesh)
+            grabcut.setInputMesh(pcl_mesh);
+          else
+            grabcut.setInputPolyData(polydata);
+          grabcut.setBoxes(boxes);
+          grabcut.setParameters(parameters);
+          pcl::PointIndices object_faces;
+          grabcut.segment(object_faces);
+          out.put<double>(total.lap());
+          const SegmentationResult& result = grabcut.getResult();
+          out.putStages(result.timings);
+          out.put<int>(result.iterations);
+          out.put<std::uint8_t>(result.converged);
+          out.put<std::int64_t>(result.initial_foreground);
+          std::vector<std::int32_t> indices(object_faces.indices.begin(),
+                                            object_faces.indices.end());
+          out.putVector(r == 0 ? indices : std::vector<std::int32_t>{});
+        });
+        record.ours_total.push_back(run.payload.get<double>());
+        record.ours_stages.push_back(run.payload.getStages());
+        record.iterations = run.payload.get<int>();
+        record.converged = run.payload.get<std::uint8_t>();
+        record.in_box = run.payload.get<std::int64_t>();
+        if (r == 0) ours_object = run.payload.getVector<std::int32_t>();
+        record.ours_peak = std::max(record.ours_peak, run.peak_working);
+
+        if (no_baseline || r >= baseline_repeat) continue;
+        ChildRun base = runInChild([&](Buffer& out) {
+          Stopwatch total;
+          const BaselineResult result = runBaseline(polydata, boxes, parameters);
+          out.put<double>(total.lap());
+          out.putStages(result.timings);
+          out.put<int>(result.iterations);
+          out.put<std::uint8_t>(result.converged);
+          out.put<std::int64_t>(result.initial_foreground);
+          out.put<double>(result.first_flow);
+          out.putVector(r == 0 ? result.object : std::vector<std::int32_t>{});
+        });
+        record.baseline_total.push_back(base.payload.get<double>());
+        record.baseline_stages.push_back(base.payload.getStages());
+        record.baseline_iterations = base.payload.get<int>();
+        record.baseline_converged = base.payload.get<std::uint8_t>();
+        const std::int64_t baseline_in_box = base.payload.get<std::int64_t>();
+        record.baseline_first_flow = base.payload.get<double>();
+        if (r == 0) baseline_object = base.payload.getVector<std::int32_t>();
+        record.baseline_peak = std::max(record.baseline_peak, base.peak_working);
+        if (baseline_in_box != record.in_box) {
+          std::cerr << "WARNING: the baseline's box holds " << baseline_in_box << " faces, ours "
+                    << record.in_box << "\n";
+          all_consistent = false;
+        }
+      }
+      record.object_ours = static_cast<std::int64_t>(ours_object.size());
+      record.object_baseline = static_cast<std::int64_t>(baseline_object.size());
+      if (!no_baseline) {
+        record.label_differences = countDifferences(ours_object, baseline_object, record.iou);
+        if (record.label_differences > 0) {
+          std::cerr << "NOTE: ours and the baseline differ in " << record.label_differences
+                    << " faces (IoU " << record.iou << ")\n";
+          if (record.iou < 0.999) all_consistent = false;
+        }
+      }
+      if (!no_flow) {
+        const FlowNetworkData network =
+            firstIterationNetwork(scene.mesh, centroids, boxes, parameters);
+        record.flow = compareMaxFlow(network, repeat, big ? std::min(repeat, big_repeat) : repeat);
+        record.has_flow = true;
+        const double reference = record.flow.solvers.front().flow;
+        if (!no_baseline && std::abs(record.baseline_first_flow - reference) >
+                                1e-9 * std::max(1.0, std::abs(reference))) {
+          std::cerr << "WARNING: the baseline's first flow " << record.baseline_first_flow
+                    << " differs from the network's " << reference << "\n";
+          all_consistent = false;
+        }
+        releaseFreeMemory();
+      }
+      const Summary o = summarise(record.ours_total), b = summarise(record.baseline_total);
+      std::cerr << "  " << box_name << " box: " << record.in_box << " faces in the box, ours "
+                << o.min * 1e3 << " ms, baseline " << b.min * 1e3 << " ms, " << record.iterations
+                << " iterations, " << double(record.ours_peak) / double(faces) << " B/face\n";
+      records.push_back(std::move(record));
+      writeOutputs(records, machine, out, false, false);
+    }
+  }
+  machine["load_average_at_end"] = loadAverage();
+  writeOutputs(records, machine, out, !no_plot, true);
+  if (!all_consistent) {
+    std::cerr << "bench: ours and the baseline disagree (see the warnings above)\n";
+    return 1;
+  }
+  return 0;
+} catch (const std::exception& error) {
+  std::cerr << "grabcut3d_bench: " << error.what() << "\n";
+  return 2;
+}

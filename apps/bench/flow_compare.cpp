@@ -1,0 +1,188 @@
+#include "flow_compare.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <pcl/segmentation/grabcut_segmentation.h>
+
+#include "boost_flow.h"
+#include "grabcut3d/data_term.h"
+#include "grabcut3d/edge_weights.h"
+#include "grabcut3d/max_flow.h"
+#include "measure.h"
+
+namespace grabcut3d::bench {
+
+FlowNetworkData firstIterationNetwork(const MeshArrays& mesh,
+                                      const std::vector<Eigen::Vector3d>& centroids,
+                                      const std::vector<BoxPrompt>& boxes,
+                                      const Parameters& parameters) {
+  const std::vector<std::uint8_t> inside = insideAllFrusta(centroids, boxes);
+  const std::vector<std::int32_t> region = faceRegion(mesh, inside);
+  const SurfaceGraph graph = buildFaceGraph(mesh, region);
+  std::vector<std::uint8_t> foreground(region.size());
+  for (std::size_t k = 0; k < region.size(); ++k) foreground[k] = inside[region[k]];
+  const EdgeWeights weights = computeEdgeWeights(graph, parameters, foreground);
+  const DataTerm data = computeDataTerm(graph, weights, foreground, parameters);
+
+  // The mapping of segmentation.cpp's FlowNetwork (hard background: F only).
+  FlowNetworkData network;
+  const std::int32_t n = graph.numNodes();
+  std::vector<int> flow_node(n, -1);
+  for (std::int32_t i = 0; i < n; ++i) {
+    if (foreground[i]) flow_node[i] = network.nodes++;
+  }
+  network.source.assign(network.nodes, 0.0);
+  network.sink.assign(network.nodes, 0.0);
+  for (std::int32_t i = 0; i < n; ++i) {
+    if (flow_node[i] < 0) continue;
+    for (std::int64_t k = graph.offsets[i]; k < graph.offsets[i + 1]; ++k) {
+      const std::int32_t j = graph.neighbors[k];
+      const double capacity = parameters.gamma * weights.smoothness[k];
+      if (flow_node[j] < 0) {
+        network.sink[flow_node[i]] += capacity;
+      } else if (i < j) {
+        network.tail.push_back(flow_node[i]);
+        network.head.push_back(flow_node[j]);
+        network.capacity.push_back(capacity);
+      }
+    }
+    network.source[flow_node[i]] = data.background_cost[i];
+  }
+  network.warm_downhill.assign(network.nodes, -1);
+  for (auto i = data.settle_order.rbegin(); i != data.settle_order.rend(); ++i) {
+    const int v = flow_node[*i], toward = data.toward_background[*i];
+    if (v < 0) continue;
+    network.warm_order.push_back(v);
+    if (toward >= 0) network.warm_downhill[v] = flow_node[toward];
+  }
+  return network;
+}
+
+namespace {
+
+template <typename Build, typename Solve, typename Side>
+SolverRuns time(const std::string& name, int repeat, int nodes, Build&& build, Solve&& solve,
+                Side&& side) {
+  SolverRuns runs;
+  runs.name = name;
+  for (int r = 0; r < repeat; ++r) {
+    Stopwatch watch;
+    auto solver = build();
+    runs.build_seconds.push_back(watch.lap());
+    runs.flow = solve(*solver);
+    runs.solve_seconds.push_back(watch.lap());
+    if (r == 0) {
+      runs.source_side = 0;
+      for (int v = 0; v < nodes; ++v) runs.source_side += side(*solver, v) ? 1 : 0;
+    }
+    releaseFreeMemory();
+  }
+  return runs;
+}
+
+std::vector<std::uint8_t> sides(const FlowNetworkData& network, MaxFlow& flow) {
+  std::vector<std::uint8_t> out(network.nodes);
+  for (int v = 0; v < network.nodes; ++v) out[v] = flow.isSourceSide(v);
+  return out;
+}
+
+}  // namespace
+
+FlowComparison compareMaxFlow(const FlowNetworkData& network, int repeat, int slow_repeat) {
+  FlowComparison comparison;
+  comparison.nodes = network.nodes;
+  comparison.edges = static_cast<std::int64_t>(network.tail.size());
+  const std::size_t m = network.tail.size();
+  std::vector<std::uint8_t> reference, labels;
+
+  auto build_ours = [&](bool warm) {
+    return [&network, m, warm]() {
+      auto flow = std::make_unique<MaxFlow>(network.nodes);
+      flow->reserveEdges(m);
+      for (std::size_t e = 0; e < m; ++e)
+        flow->addEdge(network.tail[e], network.head[e], network.capacity[e], network.capacity[e]);
+      for (int v = 0; v < network.nodes; ++v)
+        flow->setTerminalCapacities(v, network.source[v], network.sink[v]);
+      if (warm) flow->setWarmStart(network.warm_order, network.warm_downhill);
+      return flow;
+    };
+  };
+  auto solve_ours = [](MaxFlow& flow) { return flow.solve(); };
+  auto side_ours = [](MaxFlow& flow, int v) { return flow.isSourceSide(v); };
+
+  // Ours first, to keep its labels as the reference.
+  {
+    auto flow = build_ours(false)();
+    flow->solve();
+    reference = sides(network, *flow);
+  }
+  comparison.solvers.push_back(
+      time("ours", repeat, network.nodes, build_ours(false), solve_ours, side_ours));
+  comparison.solvers.push_back(
+      time("ours_warm", repeat, network.nodes, build_ours(true), solve_ours, side_ours));
+  {
+    auto flow = build_ours(true)();
+    flow->solve();
+    labels = sides(network, *flow);
+    for (int v = 0; v < network.nodes; ++v)
+      comparison.solvers.back().differing_from_ours += labels[v] != reference[v];
+  }
+
+  std::vector<std::uint8_t> boost_labels(network.nodes), pcl_labels(network.nodes);
+  comparison.solvers.push_back(time(
+      "boost_bk", slow_repeat, network.nodes,
+      [&]() {
+        auto graph = std::make_unique<BoostFlowGraph>(network.nodes);
+        for (std::size_t e = 0; e < m; ++e)
+          graph->addEdge(network.tail[e], network.head[e], network.capacity[e]);
+        for (int v = 0; v < network.nodes; ++v)
+          graph->setTerminals(v, network.source[v], network.sink[v]);
+        return graph;
+      },
+      [](BoostFlowGraph& graph) { return graph.solve(); },
+      [&](BoostFlowGraph& graph, int v) {
+        boost_labels[v] = graph.sourceSide(v);
+        return graph.sourceSide(v);
+      }));
+  for (int v = 0; v < network.nodes; ++v)
+    comparison.solvers.back().differing_from_ours += boost_labels[v] != reference[v];
+
+  using PclBK = pcl::segmentation::grabcut::BoykovKolmogorov;
+  comparison.solvers.push_back(time(
+      "pcl_bk", slow_repeat, network.nodes,
+      [&]() {
+        auto bk = std::make_unique<PclBK>(network.nodes);
+        bk->addNodes(network.nodes);
+        for (std::size_t e = 0; e < m; ++e)
+          bk->addEdge(network.tail[e], network.head[e], network.capacity[e], network.capacity[e]);
+        for (int v = 0; v < network.nodes; ++v) {
+          bk->addSourceEdge(v, network.source[v]);
+          bk->addTargetEdge(v, network.sink[v]);
+        }
+        return bk;
+      },
+      [](PclBK& bk) { return bk.solve(); },
+      [&](PclBK& bk, int v) {
+        pcl_labels[v] = bk.inSourceTree(v);
+        return bk.inSourceTree(v);
+      }));
+  for (int v = 0; v < network.nodes; ++v)
+    comparison.solvers.back().differing_from_ours += pcl_labels[v] != reference[v];
+
+  const double reference_flow = comparison.solvers.front().flow;
+  for (const SolverRuns& runs : comparison.solvers) {
+    const double relative =
+        std::abs(runs.flow - reference_flow) / std::max(std::abs(reference_flow), 1e-300);
+    comparison.max_relative_flow_difference =
+        std::max(comparison.max_relative_flow_difference, relative);
+  }
+  if (!(comparison.max_relative_flow_difference <= 1e-9)) {
+    throw std::runtime_error("max-flow: the solvers disagree on the flow value (relative " +
+                             std::to_string(comparison.max_relative_flow_difference) + ")");
+  }
+  return comparison;
+}
+
+}  // namespace grabcut3d::bench

@@ -1,0 +1,52 @@
+// Max-flow alone: ours against Boost's and PCL's Boykov-Kolmogorov on the same networks.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "grabcut3d/box_prompt.h"
+#include "grabcut3d/mesh_graph.h"
+#include "grabcut3d/parameters.h"
+
+namespace grabcut3d::bench {
+
+/// The flow network of the first refinement iteration, as GrabCutSolver builds it: one node per
+/// face of the initial foreground F (box region graph), an edge per link inside F with capacity
+/// gamma * exp(-D / sigma_v) both ways, source capacity U(0) of the data term, sink capacity the
+/// sum of the links into B. `warm_order` / `warm_downhill` are the data term's shortest-path
+/// forest mapped to flow nodes, exactly as segmentation.cpp passes it to MaxFlow::setWarmStart.
+struct FlowNetworkData {
+  int nodes = 0;
+  std::vector<int> tail, head;
+  std::vector<double> capacity;
+  std::vector<double> source, sink;
+  std::vector<int> warm_order, warm_downhill;
+};
+
+FlowNetworkData firstIterationNetwork(const MeshArrays& mesh,
+                                      const std::vector<Eigen::Vector3d>& centroids,
+                                      const std::vector<BoxPrompt>& boxes,
+                                      const Parameters& parameters);
+
+struct SolverRuns {
+  std::string name;
+  std::vector<double> build_seconds, solve_seconds;
+  double flow = 0.0;
+  std::int64_t source_side = 0;          ///< nodes on the source side
+  std::int64_t differing_from_ours = 0;  ///< nodes whose side differs from ours (no warm start)
+};
+
+struct FlowComparison {
+  int nodes = 0;
+  std::int64_t edges = 0;
+  std::vector<SolverRuns> solvers;  ///< ours, ours_warm, boost_bk, pcl_bk
+  double max_relative_flow_difference = 0.0;
+};
+
+/// Builds and solves the network `repeat` times with each solver (fewer for `slow_repeat` for
+/// Boost and PCL), timing the construction and the solve separately. Throws when the flow
+/// values differ by more than 1e-9 relative.
+FlowComparison compareMaxFlow(const FlowNetworkData& network, int repeat, int slow_repeat);
+
+}  // namespace grabcut3d::bench

@@ -1,0 +1,162 @@
+#include "measure.h"
+
+#include <fcntl.h>
+#include <malloc.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+
+namespace grabcut3d::bench {
+
+void Buffer::putStages(const Stages& stages) {
+  put<std::uint64_t>(stages.size());
+  for (const auto& [name, seconds] : stages) {
+    putString(name);
+    put<double>(seconds);
+  }
+}
+
+std::string Buffer::getString() {
+  const auto size = get<std::uint64_t>();
+  need(size);
+  std::string text = data_.substr(read_, size);
+  read_ += size;
+  return text;
+}
+
+Stages Buffer::getStages() {
+  Stages stages(get<std::uint64_t>());
+  for (auto& [name, seconds] : stages) {
+    name = getString();
+    seconds = get<double>();
+  }
+  return stages;
+}
+
+void Buffer::need(std::size_t bytes) const {
+  if (read_ + bytes > data_.size()) throw std::runtime_error("bench: truncated child result");
+}
+
+std::int64_t statusBytes(const char* key) {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  const std::string prefix = std::string(key) + ":";
+  while (std::getline(status, line)) {
+    if (line.compare(0, prefix.size(), prefix) == 0) {
+      std::istringstream fields(line.substr(prefix.size()));
+      std::int64_t kib = -1;
+      fields >> kib;
+      return kib < 0 ? -1 : kib * 1024;
+    }
+  }
+  return -1;
+}
+
+namespace {
+bool resetPeak() {
+  const int fd = ::open("/proc/self/clear_refs", O_WRONLY);
+  if (fd < 0) return false;
+  const bool ok = ::write(fd, "5", 1) == 1;
+  ::close(fd);
+  return ok;
+}
+
+void writeAll(int fd, const std::string& bytes) {
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return;
+    done += static_cast<std::size_t>(n);
+  }
+}
+}  // namespace
+
+bool peakResetWorks() {
+  // Touch 64 MiB, free it, reset: the peak must fall back to about the current RSS.
+  const std::size_t size = 64u << 20;
+  char* block = static_cast<char*>(::malloc(size));
+  for (std::size_t i = 0; i < size; i += 4096) block[i] = 1;
+  const std::int64_t high = statusBytes("VmHWM");
+  ::free(block);
+  releaseFreeMemory();
+  if (!resetPeak()) return false;
+  const std::int64_t after = statusBytes("VmHWM");
+  const std::int64_t rss = statusBytes("VmRSS");
+  return high > 0 && after > 0 && after < high - std::int64_t(size / 2) && after <= rss + (1 << 20);
+}
+
+void configureAllocator() {
+  // A fixed threshold turns off glibc's dynamic one, which would move large blocks into the
+  // heap after the first big free and keep them resident.
+  ::mallopt(M_MMAP_THRESHOLD, 256 * 1024);
+  ::mallopt(M_TRIM_THRESHOLD, 256 * 1024);
+}
+
+void releaseFreeMemory() {
+  ::malloc_trim(0);
+}
+
+ChildRun runInChild(const std::function<void(Buffer&)>& work) {
+  releaseFreeMemory();
+  std::cout.flush();
+  std::cerr.flush();
+  std::fflush(nullptr);
+  int fds[2];
+  if (::pipe(fds) != 0) throw std::runtime_error("bench: pipe() failed");
+  const pid_t pid = ::fork();
+  if (pid < 0) throw std::runtime_error("bench: fork() failed");
+  if (pid == 0) {
+    ::close(fds[0]);
+    Buffer out;
+    try {
+      if (!resetPeak()) throw std::runtime_error("cannot write /proc/self/clear_refs");
+      const std::int64_t before = statusBytes("VmRSS");
+      Buffer payload;
+      work(payload);
+      const std::int64_t peak = statusBytes("VmHWM");
+      out.put<std::uint8_t>(1);
+      out.put<std::int64_t>(before);
+      out.put<std::int64_t>(peak - before);
+      out.bytes() += payload.bytes();
+    } catch (const std::exception& error) {
+      out = Buffer();
+      out.put<std::uint8_t>(0);
+      out.putString(error.what());
+    }
+    writeAll(fds[1], out.bytes());
+    ::close(fds[1]);
+    ::_exit(0);  // no destructors or atexit handlers of the parent's state
+  }
+  ::close(fds[1]);
+  ChildRun run;
+  std::string& bytes = run.payload.bytes();
+  char chunk[1 << 16];
+  for (;;) {
+    const ssize_t n = ::read(fds[0], chunk, sizeof chunk);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    bytes.append(chunk, static_cast<std::size_t>(n));
+  }
+  ::close(fds[0]);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  if (bytes.empty()) {
+    throw std::runtime_error("bench: the measuring child died (status " + std::to_string(status) +
+                             ")");
+  }
+  if (run.payload.get<std::uint8_t>() == 0) {
+    throw std::runtime_error("bench: measuring child: " + run.payload.getString());
+  }
+  run.rss_before = run.payload.get<std::int64_t>();
+  run.peak_working = run.payload.get<std::int64_t>();
+  return run;
+}
+
+}  // namespace grabcut3d::bench

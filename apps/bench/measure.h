@@ -1,0 +1,105 @@
+// Timing and memory measurement for grabcut3d_bench.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <cstring>
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace grabcut3d::bench {
+
+/// Seconds per stage, in the order the stages ran (the form of SegmentationResult::timings).
+using Stages = std::vector<std::pair<std::string, double>>;
+
+class Stopwatch {
+ public:
+  /// Seconds since construction or the previous lap.
+  double lap() {
+    const auto now = std::chrono::steady_clock::now();
+    const double seconds = std::chrono::duration<double>(now - last_).count();
+    last_ = now;
+    return seconds;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+/// A flat byte buffer to pass a child's results back through a pipe.
+class Buffer {
+ public:
+  template <typename T>
+  void put(const T& value) {
+    const char* bytes = reinterpret_cast<const char*>(&value);
+    data_.append(bytes, sizeof(T));
+  }
+  void putString(const std::string& text) {
+    put<std::uint64_t>(text.size());
+    data_.append(text);
+  }
+  template <typename T>
+  void putVector(const std::vector<T>& values) {
+    put<std::uint64_t>(values.size());
+    data_.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
+  }
+  void putStages(const Stages& stages);
+
+  template <typename T>
+  T get() {
+    T value;
+    need(sizeof(T));
+    std::memcpy(&value, data_.data() + read_, sizeof(T));
+    read_ += sizeof(T);
+    return value;
+  }
+  std::string getString();
+  template <typename T>
+  std::vector<T> getVector() {
+    const auto count = get<std::uint64_t>();
+    need(count * sizeof(T));
+    std::vector<T> values(count);
+    std::memcpy(values.data(), data_.data() + read_, count * sizeof(T));
+    read_ += count * sizeof(T);
+    return values;
+  }
+  Stages getStages();
+
+  std::string& bytes() { return data_; }
+
+ private:
+  void need(std::size_t bytes) const;
+  std::string data_;
+  std::size_t read_ = 0;
+};
+
+/// What a measurement in a child process gives back.
+struct ChildRun {
+  Buffer payload;                 ///< what the work wrote
+  std::int64_t rss_before = 0;    ///< bytes resident in the child when the work started
+  std::int64_t peak_working = 0;  ///< VmHWM after the work minus rss_before, bytes
+};
+
+/// Runs `work` in a forked child process and returns what it wrote, with its peak working
+/// memory: the child resets its peak-RSS counter (`echo 5 > /proc/self/clear_refs`, which sets
+/// VmHWM to the current VmRSS), reads VmRSS, runs the work, and reads VmHWM. The parent's pages
+/// (the loaded mesh) are resident in the child from the start, so the difference is what the
+/// work itself allocated and touched. Throws when the child fails (its message is relayed).
+ChildRun runInChild(const std::function<void(Buffer&)>& work);
+
+/// Returns the parent's free heap to the system (malloc_trim), so that a child's allocations
+/// cannot be served from pages already resident, which would hide them from the peak.
+void releaseFreeMemory();
+
+/// Fixes glibc's mmap threshold (large blocks are mapped and unmapped, never kept in the heap).
+void configureAllocator();
+
+/// True when /proc/self/clear_refs resets VmHWM on this kernel (checked once at start).
+bool peakResetWorks();
+
+/// VmRSS or VmHWM of this process in bytes (-1 if unreadable).
+std::int64_t statusBytes(const char* key);
+
+}  // namespace grabcut3d::bench
