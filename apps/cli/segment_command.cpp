@@ -62,6 +62,9 @@ int runSegment(const std::vector<std::string>& arguments) {
   validateParameters(parameters);
 
   // Everything is read and checked before anything is written.
+  for (const std::string* path : {&labels_path, &output_path, &report_path}) {
+    if (!path->empty()) requireWritableFilePath(*path);
+  }
   const std::vector<BoxPrompt> boxes = readPrompt(prompt_path);
   const auto load_start = std::chrono::steady_clock::now();
   auto mesh = std::make_shared<pcl::PolygonMesh>(loadMesh(mesh_path));
@@ -77,10 +80,17 @@ int runSegment(const std::vector<std::string>& arguments) {
   grabcut.setParameters(parameters);
   pcl::PolygonMesh object;
   pcl::PointIndices object_faces;
-  if (output_path.empty()) {
-    grabcut.segment(object_faces);
-  } else {
-    grabcut.segment(object);
+  try {
+    if (output_path.empty()) {
+      grabcut.segment(object_faces);
+    } else {
+      grabcut.segment(object);
+    }
+  } catch (const Error& error) {
+    // The library names the element ("mesh: face 12 ..."); the user needs the file too.
+    const std::string message = error.what();
+    if (message.rfind("mesh: ", 0) == 0) throw Error(mesh_path + ": " + message.substr(6));
+    throw;
   }
   const double total_after_load = secondsSince(segment_start);
   const SegmentationResult& result = grabcut.getResult();

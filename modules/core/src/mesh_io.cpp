@@ -87,8 +87,7 @@ void requireReadableFile(const std::string& path) {
     throw Error(path + ": cannot be read (" + std::strerror(errno) + ")");
 }
 
-void writeFileAtomically(const std::string& path,
-                         const std::function<void(const std::string&)>& write) {
+void requireWritableFilePath(const std::string& path) {
   const std::string folder = parentFolder(path);
   struct stat info;
   if (::stat(folder.c_str(), &info) != 0 || !S_ISDIR(info.st_mode)) {
@@ -97,6 +96,11 @@ void writeFileAtomically(const std::string& path,
   if (::stat(path.c_str(), &info) == 0 && S_ISDIR(info.st_mode)) {
     throw Error(path + ": is a directory, expected a file path to write");
   }
+}
+
+void writeFileAtomically(const std::string& path,
+                         const std::function<void(const std::string&)>& write) {
+  requireWritableFilePath(path);
   const std::string temporary = path + ".tmp-" + std::to_string(::getpid()) + lowerExtension(path);
   try {
     write(temporary);

@@ -17,6 +17,10 @@ void writeFileAtomically(const std::string& path,
                          const std::function<void(const std::string& temporary_path)>& write);
 void writeTextFileAtomically(const std::string& path, const std::string& contents);
 
+/// Throws Error unless `path` can be written: its folder exists and it is not a folder itself.
+/// Tools check every output this way before they write any, so a run fails whole.
+void requireWritableFilePath(const std::string& path);
+
 /// Throws Error unless `path` names a readable regular file ("no such file", "is a
 /// directory", "cannot be read").
 void requireReadableFile(const std::string& path);

@@ -1,0 +1,199 @@
+#!/usr/bin/env bash
+# The bad-input corpus: each case is a file (or prompt) a user might feed the CLI, with its
+# expected outcome: a correct result (exit 0), or exit status 2 with a message that names the
+# file and the problem. No case may crash (any other status), and a failed run writes nothing.
+set -uo pipefail
+cli=$1
+source_dir=$2
+work=$(mktemp -d /tmp/grabcut3d_bad_XXXXXX)
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+passed=0
+failed=0
+prompt=$source_dir/datasets/demo/object_1.prompt.json
+
+# check NAME STATUS PHRASE MESH PROMPT [extra args]
+check() {
+  local name=$1 status=$2 phrase=$3 mesh=$4 prompt_file=$5
+  shift 5
+  rm -f labels.txt
+  "$cli" segment --mesh "$mesh" --prompt "$prompt_file" --labels labels.txt "$@" \
+    > out.txt 2> err.txt
+  local got=$?
+  local ok=1
+  if [ "$got" -ne "$status" ]; then
+    echo "FAIL $name: exit $got, expected $status: $(tail -n 2 err.txt)"
+    ok=0
+  elif [ -n "$phrase" ] && ! grep -qF -- "$phrase" err.txt out.txt; then
+    echo "FAIL $name: the message does not say '$phrase': $(tail -n 2 err.txt)"
+    ok=0
+  elif [ "$status" -eq 2 ] && [ -e labels.txt ]; then
+    echo "FAIL $name: a failed run wrote labels.txt"
+    ok=0
+  elif [ "$status" -eq 0 ] && [ "$(wc -l < labels.txt)" -ne "$(faces_of "$mesh")" ]; then
+    echo "FAIL $name: not one label per face"
+    ok=0
+  fi
+  if [ "$ok" -eq 1 ]; then passed=$((passed + 1)); else failed=$((failed + 1)); fi
+}
+faces_of() { sed -n 's/^element face \([0-9]*\)/\1/p' "$1" | head -n 1; }
+
+# An ascii PLY: ply_file NAME VERTEX_LINES FACE_LINES (counts taken from the lines given).
+ply_file() {
+  local name=$1 vertices=$2 faces=$3
+  {
+    printf 'ply\nformat ascii 1.0\nelement vertex %d\n' "$(printf '%s' "$vertices" | grep -c .)"
+    printf 'property float x\nproperty float y\nproperty float z\n'
+    printf 'element face %d\nproperty list uchar int vertex_indices\nend_header\n' \
+      "$(printf '%s' "$faces" | grep -c .)"
+    printf '%s\n' "$vertices"
+    [ -n "$faces" ] && printf '%s\n' "$faces"
+  } > "$name"
+}
+
+# A prompt looking down at the unit square from 2 m above, its box over the whole square.
+cat > top.json <<'JSON'
+{"boxes":[{"camera":{"width":640,"height":480,"fx":525,"fy":525,"cx":319.5,"cy":239.5,
+"world_to_camera":[[1,0,0,-0.5],[0,-1,0,0.5],[0,0,-1,2],[0,0,0,1]]},"rect":[100,20,540,460]}]}
+JSON
+square='0 0 0
+1 0 0
+1 1 0
+0 1 0'
+
+# --- meshes -----------------------------------------------------------------------------------
+: > empty.ply
+check empty_file 2 "empty.ply" empty.ply top.json
+ply_file zero_faces.ply "$square" ""
+check zero_faces 2 "no faces" zero_faces.ply top.json
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\n' > points.obj
+check only_points 2 "points.obj" points.obj top.json
+ply_file nan.ply "0 0 0
+1 0 0
+nan 1 0
+0 1 0" "3 0 1 2
+3 0 2 3"
+check nan_coordinate 2 "nan.ply: vertex 2 has a non-finite coordinate" nan.ply top.json
+ply_file inf.ply "0 0 0
+1 0 inf
+1 1 0
+0 1 0" "3 0 1 2
+3 0 2 3"
+check infinite_coordinate 2 "inf.ply: vertex 1" inf.ply top.json
+ply_file degenerate.ply "$square
+0.5 0.5 0" "3 0 1 2
+3 0 2 3
+3 0 4 2"
+check zero_area_face 0 "" degenerate.ply top.json
+ply_file repeated.ply "$square" "3 0 1 2
+3 0 2 3
+3 1 1 2"
+check repeated_vertex 0 "" repeated.ply top.json
+ply_file duplicate.ply "$square" "3 0 1 2
+3 0 2 3
+3 0 2 3"
+check duplicate_faces 0 "" duplicate.ply top.json
+ply_file range.ply "$square" "3 0 1 2
+3 0 2 7"
+check index_out_of_range 2 "range.ply: face 1 names vertex 7" range.ply top.json
+ply_file ngons.ply "$square
+2 0 0
+2 1 0
+1.5 2 0" "4 0 1 2 3
+4 1 4 5 2
+4 2 5 6 3"
+check ngons_and_mixed 0 "" ngons.ply top.json
+ply_file fins.ply "$square
+0.5 0.5 1
+0.5 0.5 -1" "3 0 1 2
+3 0 2 3
+3 0 2 4
+3 0 2 5"
+check nonmanifold_edge 0 "" fins.ply top.json
+ply_file bowtie.ply "$square
+0.5 0.5 0
+2 0.5 0.5
+2 0.6 -0.5" "3 0 1 4
+3 1 2 4
+3 4 5 6"
+check nonmanifold_vertex 0 "" bowtie.ply top.json
+ply_file flipped.ply "$square" "3 0 1 2
+3 0 3 2"
+check inconsistent_orientation 0 "" flipped.ply top.json
+ply_file parts.ply "$square
+0.2 0.2 0.5
+0.4 0.2 0.5
+0.3 0.4 0.5" "3 0 1 2
+3 0 2 3
+3 4 5 6"
+check disconnected_components 0 "" parts.ply top.json
+ply_file isolated.ply "$square
+0.5 0.5 3" "3 0 1 2
+3 0 2 3"
+check isolated_vertex 0 "" isolated.ply top.json
+# Binary PLY cut short, and a header claiming more faces than follow.
+head -c 600000 "$source_dir/datasets/demo/scene.ply" > truncated.ply
+check truncated_binary 2 "truncated.ply" truncated.ply "$prompt"
+ply_file lies.ply "$square" "3 0 1 2
+3 0 2 3"
+sed -i 's/^element face 2/element face 5/' lies.ply
+check header_lies 2 "lies.ply" lies.ply top.json
+cp "$source_dir/datasets/demo/scene.ply" scene.xyz
+check unknown_extension 2 "unknown mesh extension '.xyz'" scene.xyz top.json
+check missing_file 2 "missing.ply: No such file" missing.ply top.json
+check path_through_file 2 "empty.ply/x.ply: Not a directory" empty.ply/x.ply top.json
+mkdir folder.ply
+check directory 2 "folder.ply: is a directory" folder.ply top.json
+ply_file square.ply "$square" "3 0 1 2
+3 0 2 3"
+
+# --- prompts ----------------------------------------------------------------------------------
+printf '{"boxes": [{"camera": ' > malformed.json
+check prompt_malformed 2 "malformed.json: malformed JSON" square.ply malformed.json
+printf '{"boxes": [{"rect": [0, 0, 10, 10]}]}' > nocamera.json
+check prompt_missing_field 2 "nocamera.json: boxes[0]: missing field \"camera\"" square.ply nocamera.json
+sed 's/"fx":525/"fx":"525"/' top.json > types.json
+check prompt_wrong_type 2 "types.json: boxes[0].camera.fx: expected a number" square.ply types.json
+sed 's/"rect":\[100,20,540,460\]/"rect":[700,500,900,600]/' top.json > outside.json
+check rect_outside_image 2 "outside.json: box 0: rect lies wholly outside" square.ply outside.json
+sed 's/"rect":\[100,20,540,460\]/"rect":[540,20,100,460]/' top.json > inverted.json
+check rect_inverted 2 "inverted" square.ply inverted.json
+sed 's/"rect":\[100,20,540,460\]/"rect":[100,20,100,460]/' top.json > zero.json
+check rect_zero_size 2 "zero-size" square.ply zero.json
+sed 's/"fx":525/"fx":0/' top.json > focal.json
+check focal_not_positive 2 "focal.json: box 0: camera fx and fy must be finite and positive" square.ply focal.json
+sed 's/\[0,0,-1,2\]/[0,0,0,2]/' top.json > singular.json
+check singular_pose 2 "singular.json: box 0: world_to_camera is singular" square.ply singular.json
+sed 's/"rect":\[100,20,540,460\]/"rect":[0,0,20,20]/' top.json > nothing.json
+check box_holds_no_face 2 "no face of square.ply lies inside" square.ply nothing.json
+check box_holds_every_face 0 "object: 2" square.ply top.json
+sed 's/"rect":\[100,20,540,460\]/"rect":[100,20,300,460]/' top.json > left.json
+sed 's/"rect":\[100,20,540,460\]/"rect":[340,20,540,460]/' top.json > right.json
+sed -n '1,2p' left.json | tr -d '\n' | sed 's/]}$//' > both.json
+printf ',' >> both.json
+sed -n '1,2p' right.json | tr -d '\n' | sed 's/^{"boxes":\[//' >> both.json
+check frusta_do_not_intersect 2 "no face of square.ply lies inside" square.ply both.json
+
+# --- outputs ----------------------------------------------------------------------------------
+check output_in_missing_folder 2 "nofolder/object.ply: the folder nofolder does not exist" \
+  square.ply top.json --output nofolder/object.ply
+echo keep > kept.ply
+"$cli" segment --mesh square.ply --prompt nothing.json --labels kept.txt --output kept.ply \
+  > /dev/null 2>&1
+if [ "$(cat kept.ply)" = keep ]; then passed=$((passed + 1)); else
+  echo "FAIL existing_output_kept: a failed run replaced an existing output"
+  failed=$((failed + 1))
+fi
+"$cli" segment --mesh square.ply --prompt top.json --labels labels.txt --output kept.ply \
+  > /dev/null 2>&1
+if head -c 3 kept.ply | grep -q ply; then passed=$((passed + 1)); else
+  echo "FAIL existing_output_replaced: a successful run did not replace the output"
+  failed=$((failed + 1))
+fi
+if ls | grep -q '\.tmp-'; then
+  echo "FAIL temporary files were left behind"
+  failed=$((failed + 1))
+fi
+
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]
