@@ -12,6 +12,18 @@ endif()
 
 option(GRABCUT3D_BUILD_TESTS "Build the unit and application tests" ON)
 option(GRABCUT3D_BUILD_APPS "Build the command-line applications" ON)
+option(GRABCUT3D_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(GRABCUT3D_SANITIZE)
+  # Every report is an error: the first one stops the program with a non-zero status.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -O1 -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+option(GRABCUT3D_FUZZ "Build the fuzz targets with libFuzzer (needs clang)" OFF)
+if(GRABCUT3D_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)
