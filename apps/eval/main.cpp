@@ -34,15 +34,24 @@ struct NamedMethod {
   Method run;
 };
 
+// Parameters fixed on the learn part (docs/evaluation.md), given on the command line.
+struct Learned {
+  Parameters ours;
+  bool ours_given = false;
+  MinCutOptions mincut;
+  LccpOptions lccp;
+};
+
 // The comparison: every method on the protocol's box.
-std::vector<NamedMethod> protocolMethods(const std::string& suite) {
+std::vector<NamedMethod> protocolMethods(const std::string& suite, const Learned& learned) {
   Parameters one_iteration;
   one_iteration.max_iterations = 1;
   std::vector<NamedMethod> methods = {{"box_only", boxOnly()},
                                       {"grabcut3d", grabcut3dMethod(Parameters())},
                                       {"grabcut3d_one_iteration", grabcut3dMethod(one_iteration)},
-                                      {"pcl_mincut", pclMinCut(MinCutOptions())},
-                                      {"pcl_lccp", pclLccp(LccpOptions())}};
+                                      {"pcl_mincut", pclMinCut(learned.mincut)},
+                                      {"pcl_lccp", pclLccp(learned.lccp)}};
+  if (learned.ours_given) methods.push_back({"grabcut3d_learned", grabcut3dMethod(learned.ours)});
   if (suite == "osd") {
     methods.push_back({"pcl_grabcut", pclGrabCut(GrabCutOptions())});
     GrabCutOptions textbook;
@@ -171,6 +180,8 @@ void writeSweep(const std::string& folder,
 int main(int argc, char** argv) try {
   std::string suite, data, out, method_list;
   bool jitter = false, do_sweep = false, tune_peers = false;
+  Learned learned;
+  std::vector<double> ours(3, NAN);
   po::options_description options(
       "usage: grabcut3d_eval --suite synthetic|osd|psb --data DIR --out OUTDIR [--methods LIST] "
       "[--jitter] [--sweep] [--tune-peers]\n\n"
@@ -185,7 +196,22 @@ int main(int argc, char** argv) try {
       "methods", po::value(&method_list), "comma-separated subset of the methods")(
       "jitter", po::bool_switch(&jitter), "also the fixed set of box jitters")(
       "sweep", po::bool_switch(&do_sweep), "also ours' (gamma, sigma_u, sigma_v) grid, learn part")(
-      "tune-peers", po::bool_switch(&tune_peers), "also the peers' parameter grids, learn part");
+      "tune-peers", po::bool_switch(&tune_peers), "also the peers' parameter grids, learn part")(
+      "gamma", po::value(&ours[0]), "grabcut3d_learned: gamma (default the library's)")(
+      "sigma-u", po::value(&ours[1]), "grabcut3d_learned: sigma_u")("sigma-v", po::value(&ours[2]),
+                                                                    "grabcut3d_learned: sigma_v")(
+      "mincut-radius",
+      po::value(&learned.mincut.radius_factor)->default_value(learned.mincut.radius_factor),
+      "pcl_mincut radius factor")(
+      "mincut-sigma", po::value(&learned.mincut.sigma)->default_value(learned.mincut.sigma),
+      "pcl_mincut sigma (scene units)")(
+      "lccp-margin", po::value(&learned.lccp.margin)->default_value(learned.lccp.margin),
+      "pcl_lccp margin")(
+      "lccp-concavity",
+      po::value(&learned.lccp.concavity_tolerance)->default_value(learned.lccp.concavity_tolerance),
+      "pcl_lccp concavity tolerance (degrees)")(
+      "lccp-seed", po::value(&learned.lccp.seed)->default_value(learned.lccp.seed),
+      "pcl_lccp seed resolution (scene units)");
   po::variables_map values;
   po::store(po::parse_command_line(argc, argv, options), values);
   if (values.count("help")) {
@@ -197,6 +223,12 @@ int main(int argc, char** argv) try {
   if (suite != "synthetic" && suite != "osd" && suite != "psb")
     throw Error("--suite must be synthetic, osd or psb (got '" + suite + "')");
   if (data.empty() || out.empty()) throw Error("--data and --out are required");
+  for (std::size_t k = 0; k < 3; ++k) {
+    if (std::isnan(ours[k])) continue;
+    learned.ours_given = true;
+    (k == 0 ? learned.ours.gamma : k == 1 ? learned.ours.sigma_u : learned.ours.sigma_v) = ours[k];
+  }
+  validateParameters(learned.ours);
   std::set<std::string> only;
   {
     std::stringstream list(method_list);
@@ -209,7 +241,7 @@ int main(int argc, char** argv) try {
 
   Evaluator evaluator{suite, {}, {}};
   std::vector<NamedMethod> methods;
-  for (auto& m : protocolMethods(suite))
+  for (auto& m : protocolMethods(suite, learned))
     if (selected(only, m.name)) methods.push_back(m);
   std::vector<NamedMethod> grid;
   if (do_sweep) grid = sweepMethods();
@@ -221,10 +253,11 @@ int main(int argc, char** argv) try {
     for (const Case& c : cases) {
       for (const NamedMethod& m : methods) {
         evaluator.run(c, m, "box", c.box);
-        const bool ours_or_floor = m.name == "grabcut3d" || m.name == "box_only";
+        const bool ours_or_floor =
+            m.name == "grabcut3d" || m.name == "grabcut3d_learned" || m.name == "box_only";
         if (ours_or_floor && !c.two_views.empty()) evaluator.run(c, m, "two_views", c.two_views);
         if (ours_or_floor && !c.depth.empty()) evaluator.run(c, m, "depth", c.depth);
-        if ((m.name == "grabcut3d" || m.name == "pcl_lccp") && !c.tight.empty())
+        if ((ours_or_floor || m.name == "pcl_lccp") && m.name != "box_only" && !c.tight.empty())
           evaluator.run(c, m, "tight", c.tight);
         if (jitter && (ours_or_floor || m.name == "pcl_lccp" || m.name == "pcl_mincut"))
           for (std::size_t j = 0; j < jitters.size(); ++j)
@@ -268,7 +301,10 @@ int main(int argc, char** argv) try {
           }
         });
   }
-  if (evaluator.rows.empty()) throw Error(data + ": no case to evaluate");
+  if (evaluator.rows.empty()) {
+    if (!grid.empty()) return 0;  // a sweep alone (--methods none)
+    throw Error(data + ": no case to evaluate");
+  }
   writeCaseRows(out, evaluator.rows);
   if (!models.empty()) writeModelRows(out, models);
   writeSummary(out, suite, summarize(evaluator.rows, models));

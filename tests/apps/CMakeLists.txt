@@ -8,3 +8,13 @@ add_test(NAME package_consumer
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_package.sh
     ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/consumer)
 set_tests_properties(package_consumer PROPERTIES TIMEOUT 600)
+# grabcut3d_eval on a tiny data set per suite (the real-data ones skip when
+# ../shared/datasets is absent).
+if(GRABCUT3D_BUILD_APPS)
+  foreach(suite synthetic osd psb)
+    add_test(NAME eval_${suite}
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_eval.sh $<TARGET_FILE:grabcut3d_eval>
+        $<TARGET_FILE:grabcut3d> ${PROJECT_SOURCE_DIR}/../shared/datasets ${suite})
+    set_tests_properties(eval_${suite} PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+  endforeach()
+endif()

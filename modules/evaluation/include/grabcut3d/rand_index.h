@@ -30,7 +30,9 @@ double probabilisticRandIndex(const std::vector<std::int32_t>& segmentation,
 ///   E[PRI] = q p̄ + (1 - q)(1 - p̄).
 double expectedRandomPRI(double q, const std::vector<std::vector<std::int32_t>>& ground_truths);
 
-/// 3D-NPRI = (PRI - E[PRI]) / (1 - E[PRI]), in [-1, 1] (max PRI = 1 as in Unnikrishnan et al.).
+/// 3D-NPRI = (PRI - E[PRI]) / (1 - E[PRI]) (max PRI = 1 as in Unnikrishnan et al.): 1 for a
+/// perfect match, 0 at the random baseline, negative below it. It is not bounded by -1: its
+/// minimum is -E / (1 - E), below -1 whenever E > 1/2 (coarse ground truths).
 /// The random baseline: segmentations drawn by shuffling the faces of a segmentation picked
 /// uniformly from `baseline_set` (q = the mean same-pair fraction of that set); pass the model's
 /// own ground truths, as grabcut3d_eval does, for a baseline with the granularity of the human

@@ -1,0 +1,47 @@
+#!/bin/bash
+# test_eval.sh EVAL CLI SHARED_DATASETS SUITE: runs grabcut3d_eval on a tiny data set of the
+# suite and checks its outputs. Exit 77 (ctest: skipped) when the real data is absent.
+set -euo pipefail
+eval_bin=$1 cli=$2 shared=$3 suite=$4 here=$(cd "$(dirname "$0")" && pwd)
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+check() { cmake -DOUT="$1" -DMETHODS="$2" -DMODELS="${3:-0}" -P "$here/check_eval_output.cmake"; }
+
+case $suite in
+synthetic)
+  mkdir -p "$work/data"
+  "$cli" generate --out "$work/data/scene6" --faces 4000 --objects 2 --seed 6 > /dev/null
+  "$eval_bin" --suite synthetic --data "$work/data" --out "$work/out" --jitter 2> "$work/log"
+  grep -q "grabcut3d (box): IoU" "$work/log" || { echo "no progress on stderr"; exit 1; }
+  check "$work/out" "box_only;grabcut3d;grabcut3d_one_iteration;pcl_mincut;pcl_lccp;grabcut3d_two_views;grabcut3d_jitter"
+  # Bad input: exit 2, a message naming the problem, nothing written.
+  for args in "--suite nope --data $work/data --out $work/bad1" \
+              "--suite synthetic --data $work/missing --out $work/bad2" \
+              "--suite osd --data $work/data --out $work/bad3"; do
+    set +e
+    "$eval_bin" $args 2> "$work/err"
+    status=$?
+    set -e
+    [ $status -eq 2 ] || { echo "exit $status for $args"; exit 1; }
+    grep -q "grabcut3d_eval: " "$work/err" || { echo "no message for $args"; exit 1; }
+  done
+  [ ! -e "$work/bad2/summary.json" ] && [ ! -e "$work/bad3/summary.json" ]
+  ;;
+osd)
+  [ -f "$shared/osd/test0.pcd" ] || { echo "SKIP: $shared/osd/test0.pcd is absent"; exit 77; }
+  mkdir -p "$work/data" && ln -s "$shared/osd/test0.pcd" "$work/data/"
+  "$eval_bin" --suite osd --data "$work/data" --out "$work/out" \
+    --methods box_only,grabcut3d,pcl_lccp 2> "$work/log"
+  check "$work/out" "box_only;grabcut3d;pcl_lccp;grabcut3d_depth;grabcut3d_two_views"
+  ;;
+psb)
+  [ -f "$shared/psb/off/1.off" ] || { echo "SKIP: $shared/psb/off/1.off is absent"; exit 77; }
+  mkdir -p "$work/data/off" "$work/data/seg"
+  ln -s "$shared/psb/off/1.off" "$work/data/off/" && ln -s "$shared/psb/seg/1" "$work/data/seg/"
+  "$eval_bin" --suite psb --data "$work/data" --out "$work/out" \
+    --methods box_only,grabcut3d 2> "$work/log"
+  check "$work/out" "box_only;grabcut3d" 1
+  [ -f "$work/out/models.csv" ]
+  ;;
+esac
+echo "grabcut3d_eval --suite $suite: outputs well-formed"
