@@ -23,6 +23,7 @@
 #include "grabcut3d/binary_scores.h"
 #include "grabcut3d/io.h"
 #include "grabcut3d/mesh_conversion.h"
+#include "grabcut3d/mesh_graph.h"
 #include "grabcut3d/prompt_io.h"
 #include "grabcut3d/scene_view.h"
 #include "grabcut3d/synthetic_scene.h"
@@ -271,10 +272,7 @@ void checkRender(const std::string& path, const BoxPrompt& box, const SyntheticS
   int hits = 0, total = 0, hidden = 0;
   for (std::int32_t f = 0; f < mesh.numFaces(); ++f) {
     if (!labels[f]) continue;
-    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-    for (std::int64_t k = mesh.face_offsets[f]; k < mesh.face_offsets[f + 1]; ++k)
-      centroid += mesh.points[mesh.face_vertices[k]].cast<double>();
-    centroid /= double(mesh.face_offsets[f + 1] - mesh.face_offsets[f]);
+    const Eigen::Vector3d centroid = faceCentroid(mesh, f);
     // The first face on the line of sight: another object face (the object's front) still
     // shows orange; a face of the rest (an object in front) hides it.
     double start[3] = {eye.x(), eye.y(), eye.z()},
