@@ -5,9 +5,11 @@
 namespace grabcut3d {
 
 std::vector<std::uint8_t> keepLargestComponent(const SurfaceGraph& graph,
-                                               const std::vector<std::uint8_t>& labels) {
+                                               const std::vector<std::uint8_t>& labels,
+                                               const std::vector<double>& weight) {
   const std::int32_t n = graph.numNodes();
-  if (labels.size() != static_cast<std::size_t>(n)) {
+  const std::vector<double>& node_weight = weight.empty() ? graph.areas : weight;
+  if (labels.size() != static_cast<std::size_t>(n) || node_weight.size() != labels.size()) {
     throw Error("component filter: " + std::to_string(labels.size()) + " labels for " +
                 std::to_string(n) + " nodes");
   }
@@ -23,7 +25,7 @@ std::vector<std::uint8_t> keepLargestComponent(const SurfaceGraph& graph,
     queue.assign(1, seed);
     for (std::size_t head = 0; head < queue.size(); ++head) {
       const std::int32_t i = queue[head];
-      area += graph.areas[i];
+      area += node_weight[i];
       for (std::int64_t k = graph.offsets[i]; k < graph.offsets[i + 1]; ++k) {
         const std::int32_t j = graph.neighbors[k];
         if (labels[j] && component[j] < 0) {

@@ -182,7 +182,9 @@ SegmentationResult GrabCutSolver::segment(
     network.solve();
     std::vector<std::uint8_t> labels = network.labels();
     flow_seconds += watch.lap();
-    if (parameters_.keep_largest_component) labels = keepLargestComponent(graph, labels);
+    if (parameters_.keep_largest_component) {
+      labels = keepLargestComponent(graph, labels, data.background_cost);
+    }
     filter_seconds += watch.lap();
     ++result.iterations;
     result.energy =
