@@ -43,8 +43,8 @@ constexpr const char* kFullHelp =
     "u   remove the last box          r   remove all boxes\n"
     "d   depth range on/off: each box keeps only what lies within the depth span of the\n"
     "    surface it saw when drawn (plus 10%)\n"
-    "s   save OUT/object.ply, OUT/object.labels.txt, OUT/object.prompt.json\n"
-    "    (grabcut3d segment --prompt OUT/object.prompt.json gives the same labels)\n"
+    "s   save DIR/object.ply, DIR/object.labels.txt, DIR/object.prompt.json (DIR: --out)\n"
+    "    (grabcut3d segment --prompt DIR/object.prompt.json gives the same labels)\n"
     "c   view the whole scene       h   this help       q   quit";
 
 std::string seconds(double value) {
@@ -72,12 +72,16 @@ class Viewer {
       text->GetTextProperty()->SetFontSize(13);
       text->GetTextProperty()->SetColor(0.95, 0.95, 0.95);
       text->GetTextProperty()->SetFontFamilyToCourier();
+      text->GetTextProperty()->SetBackgroundColor(0.0, 0.0, 0.0);
+      text->GetTextProperty()->SetBackgroundOpacity(0.55);
       view_.renderer()->AddActor2D(text);
     }
     status_->SetDisplayPosition(10, 10);
     help_->GetTextProperty()->SetVerticalJustificationToTop();
     message_ = std::to_string(view_.numFaces()) + " faces (face graph " + seconds(graph_seconds_) +
                "): press b and drag a rectangle around an object";
+    std::cout << view_.numFaces() << " faces, face graph built in " << seconds(graph_seconds_)
+              << "\n";
   }
 
   vtkRenderWindow* window() { return window_; }
@@ -325,7 +329,9 @@ int run(int argc, char** argv) {
   Viewer viewer(mesh, out_dir);
   vtkRenderWindow* window = viewer.window();
   window->SetWindowName(("grabcut3d viewer: " + scene_path).c_str());
-  window->SetMultiSamples(8);
+  // No multisampling: with Mesa's software OpenGL (Xvfb, no GPU) it halves the frame rate
+  // (1M faces: 1.15 s a frame with 8 samples, 0.39 s without, on a busy 2-core machine).
+  window->SetMultiSamples(0);
   if (exit_after && replay_path.empty()) window->SetOffScreenRendering(1);
   window->SetSize(width, height);
   viewer.view().fitView();
