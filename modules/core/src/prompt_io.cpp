@@ -1,5 +1,6 @@
 #include "grabcut3d/prompt_io.h"
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -36,7 +37,10 @@ class PromptParser {
 
   int integer(const json& value, const std::string& where) const {
     const double x = number(value, where);
-    if (x != static_cast<double>(static_cast<int>(x))) fail(where, "expected a whole number");
+    // Range first: converting an out-of-range double to int is undefined.
+    if (!(x >= -1e9 && x <= 1e9) || x != std::floor(x)) {
+      fail(where, "expected a whole number of at most 1e9");
+    }
     return static_cast<int>(x);
   }
 
@@ -107,7 +111,8 @@ std::vector<BoxPrompt> parsePrompt(const std::string& text, const std::string& s
   json document;
   try {
     document = json::parse(text);
-  } catch (const json::parse_error& error) {
+  } catch (const json::exception& error) {
+    // parse_error, and out_of_range for numbers beyond double (found by fuzzing: "9e914").
     throw Error(source + ": malformed JSON (" + error.what() + ")");
   }
   return PromptParser(source).prompt(document);
