@@ -92,10 +92,10 @@ TEST(PromptIo, BadPromptsAreNamed) {
   expectPromptError("{\"boxes\": [", "malformed JSON");
   expectPromptError("{}", "missing field \"boxes\"");
   expectPromptError("9e914", "malformed JSON");  // beyond double: found by fuzzing
-  expectPromptError(std::string(text).replace(text.find("\"width\":640"), 11, "\"width\":1e300"),
-                    "boxes[0].camera.width: expected a whole number");
   expectPromptError("{\"boxes\": []}", "at least one box");
   std::string text = kPrompt;
+  expectPromptError(std::string(text).replace(text.find("\"width\":640"), 11, "\"width\":1e300"),
+                    "boxes[0].camera.width: expected a whole number");
   expectPromptError(std::string(text).replace(text.find("\"fx\":525.0"), 10, "\"fx\":\"a\""),
                     "boxes[0].camera.fx: expected a number");
   expectPromptError(
