@@ -368,6 +368,52 @@ TEST_F(ViewerApps, ScreenshotAndRenderShowTheObjectWhereItProjectsAndTheBoxOutli
   EXPECT_GT(orange, 500);
 }
 
+TEST_F(ViewerApps, VertexColoursShowInRendersAndTheRestIsDimmed) {
+  const std::string out = folder_ + "/colours";
+  ASSERT_EQ(::mkdir(out.c_str(), 0755), 0);
+  // A flat 20 x 20 grid in z = 0, every vertex green (ASCII PLY with red, green, blue).
+  constexpr int kCells = 20;
+  std::ostringstream ply;
+  ply << "ply\nformat ascii 1.0\nelement vertex " << (kCells + 1) * (kCells + 1)
+      << "\nproperty float x\nproperty float y\nproperty float z\nproperty uchar red\n"
+      << "property uchar green\nproperty uchar blue\nelement face " << 2 * kCells * kCells
+      << "\nproperty list uchar int vertex_indices\nend_header\n";
+  for (int y = 0; y <= kCells; ++y)
+    for (int x = 0; x <= kCells; ++x) ply << x << " " << y << " 0 40 200 60\n";
+  for (int y = 0; y < kCells; ++y) {
+    for (int x = 0; x < kCells; ++x) {
+      const int a = y * (kCells + 1) + x, b = a + 1, c = a + kCells + 1, d = c + 1;
+      ply << "3 " << a << " " << b << " " << d << "\n3 " << a << " " << d << " " << c << "\n";
+    }
+  }
+  writeTextFileAtomically(out + "/grid.ply", ply.str());
+  std::string zeros, ones;
+  for (int f = 0; f < 2 * kCells * kCells; ++f) {
+    zeros += "0\n";
+    ones += "1\n";
+  }
+  writeTextFileAtomically(out + "/rest.txt", zeros);
+  writeTextFileAtomically(out + "/object.txt", ones);
+
+  auto centre_pixel = [&](const std::string& labels, const std::string& name) {
+    const std::string png = out + "/" + name + ".png";
+    EXPECT_EQ(run(kCli + " render --mesh '" + out + "/grid.ply' " + labels + " --png '" + png + "'",
+                  out + "/" + name + ".log"),
+              0)
+        << readText(out + "/" + name + ".log");
+    const Image image(png);
+    return image.at(image.width / 2, image.height / 2);
+  };
+  const Rgb own = centre_pixel("", "own");
+  EXPECT_GT(own[1], 60);
+  EXPECT_GT(own[1], 2 * own[0]);
+  EXPECT_GT(own[1], 2 * own[2]);
+  const Rgb rest = centre_pixel("--labels '" + out + "/rest.txt'", "rest");
+  EXPECT_GT(rest[1], 2 * rest[0]) << "still green";
+  EXPECT_NEAR(rest[1], kDimFactor * own[1], 0.1 * own[1]) << "dimmed";
+  EXPECT_TRUE(objectColoured(centre_pixel("--labels '" + out + "/object.txt'", "object")));
+}
+
 TEST_F(ViewerApps, BadInputExitsWithStatusTwoNamingTheProblemAndWritesNothing) {
   const std::string out = folder_ + "/bad";
   ASSERT_EQ(::mkdir(out.c_str(), 0755), 0);
