@@ -224,6 +224,24 @@ int main(int argc, char** argv) try {
   machine["input"] = input;
 
   const Parameters parameters;  // the defaults: keep_largest_component on, for both pipelines
+  {
+    // Warm-up in this process, so that the children inherit resolved symbols and touched code
+    // instead of paying for them inside the first timed stage.
+    SyntheticSceneSpec spec;
+    spec.target_faces = 4000;
+    const SyntheticScene scene = generateSyntheticScene(spec);
+    vtkSMPTools::SetBackend("Sequential");
+    const vtkSmartPointer<vtkPolyData> polydata = toPolyData(scene.mesh);
+    const std::vector<BoxPrompt> boxes = {scene.objects.at(0).loose_box};
+    GrabCut3DMesh grabcut;
+    grabcut.setInputPolyData(toPolyData(scene.mesh));
+    grabcut.setBoxes(boxes);
+    pcl::PointIndices object_faces;
+    grabcut.segment(object_faces);
+    runBaseline(polydata, boxes, parameters);
+    compareMaxFlow(firstIterationNetwork(scene.mesh, faceCentroids(scene.mesh), boxes, parameters),
+                   1, 1);
+  }
   std::vector<CaseRecord> records;
   bool all_consistent = true;
   for (const Size& size : sizes) {
@@ -281,6 +299,7 @@ int main(int argc, char** argv) try {
           out.putVector(r == 0 ? indices : std::vector<std::int32_t>{});
         });
         record.ours_total.push_back(run.payload.get<double>());
+        record.ours_cpu.push_back(run.cpu_seconds);
         record.ours_stages.push_back(run.payload.getStages());
         record.iterations = run.payload.get<int>();
         record.converged = run.payload.get<std::uint8_t>();
@@ -301,6 +320,7 @@ int main(int argc, char** argv) try {
           out.putVector(r == 0 ? result.object : std::vector<std::int32_t>{});
         });
         record.baseline_total.push_back(base.payload.get<double>());
+        record.baseline_cpu.push_back(base.cpu_seconds);
         record.baseline_stages.push_back(base.payload.getStages());
         record.baseline_iterations = base.payload.get<int>();
         record.baseline_converged = base.payload.get<std::uint8_t>();

@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <malloc.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -59,6 +60,13 @@ std::int64_t statusBytes(const char* key) {
 }
 
 namespace {
+double cpuSeconds() {
+  rusage usage{};
+  ::getrusage(RUSAGE_SELF, &usage);
+  return double(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+         1e-6 * double(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
+
 bool resetPeak() {
   const int fd = ::open("/proc/self/clear_refs", O_WRONLY);
   if (fd < 0) return false;
@@ -119,11 +127,14 @@ ChildRun runInChild(const std::function<void(Buffer&)>& work) {
       if (!resetPeak()) throw std::runtime_error("cannot write /proc/self/clear_refs");
       const std::int64_t before = statusBytes("VmRSS");
       Buffer payload;
+      const double cpu_start = cpuSeconds();
       work(payload);
+      const double cpu = cpuSeconds() - cpu_start;
       const std::int64_t peak = statusBytes("VmHWM");
       out.put<std::uint8_t>(1);
       out.put<std::int64_t>(before);
       out.put<std::int64_t>(peak - before);
+      out.put<double>(cpu);
       out.bytes() += payload.bytes();
     } catch (const std::exception& error) {
       out = Buffer();
@@ -156,6 +167,7 @@ ChildRun runInChild(const std::function<void(Buffer&)>& work) {
   }
   run.rss_before = run.payload.get<std::int64_t>();
   run.peak_working = run.payload.get<std::int64_t>();
+  run.cpu_seconds = run.payload.get<double>();
   return run;
 }
 

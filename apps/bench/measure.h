@@ -80,6 +80,7 @@ struct ChildRun {
   Buffer payload;                 ///< what the work wrote
   std::int64_t rss_before = 0;    ///< bytes resident in the child when the work started
   std::int64_t peak_working = 0;  ///< VmHWM after the work minus rss_before, bytes
+  double cpu_seconds = 0.0;       ///< user + system CPU time of the work (getrusage)
 };
 
 /// Runs `work` in a forked child process and returns what it wrote, with its peak working

@@ -145,6 +145,10 @@ nlohmann::json toJson(const std::vector<CaseRecord>& records, const nlohmann::js
     j["baseline_seconds"] = base.min;
     j["baseline_seconds_median"] = base.median;
     j["ratio"] = base.min > 0 ? ours.min / base.min : 0.0;
+    const Summary ours_cpu = summarise(r.ours_cpu), base_cpu = summarise(r.baseline_cpu);
+    j["ours_cpu_seconds"] = ours_cpu.min;
+    j["baseline_cpu_seconds"] = base_cpu.min;
+    j["cpu_ratio"] = base_cpu.min > 0 ? ours_cpu.min / base_cpu.min : 0.0;
     j["repetitions"] = r.ours_total.size();
     j["baseline_repetitions"] = r.baseline_total.size();
     nlohmann::json ours_stages, base_stages, ratios;
@@ -211,8 +215,10 @@ std::string toMarkdown(const std::vector<CaseRecord>& records, const nlohmann::j
 
   md << "### End to end\n\n";
   md << "| faces | box | in box | object | iterations ours / baseline | ours ms | baseline ms | "
-        "ours / baseline | labels differing (IoU) | working memory B/face ours / baseline |\n";
-  md << "| ---: | --- | ---: | ---: | :---: | ---: | ---: | ---: | ---: | ---: |\n";
+        "ours / baseline | CPU ms ours / baseline | labels differing (IoU) | working memory B/face "
+        "ours "
+        "/ baseline |\n";
+  md << "| ---: | --- | ---: | ---: | :---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
   for (const CaseRecord& r : records) {
     const Summary o = summarise(r.ours_total), b = summarise(r.baseline_total);
     std::ostringstream iou;
@@ -221,12 +227,15 @@ std::string toMarkdown(const std::vector<CaseRecord>& records, const nlohmann::j
        << withCommas(r.object_ours) << " | " << r.iterations << (r.converged ? "" : "*") << " / "
        << r.baseline_iterations << (r.baseline_converged ? "" : "*") << " | " << ms(o.min) << " ("
        << ms(o.median) << ") | " << ms(b.min) << " (" << ms(b.median) << ") | "
-       << ratio(o.min, b.min) << " (" << times(b.min, o.min) << " faster) | " << r.label_differences
-       << " (" << iou.str() << ") | " << std::fixed << std::setprecision(0)
+       << ratio(o.min, b.min) << " (" << times(b.min, o.min) << " faster) | "
+       << ms(summarise(r.ours_cpu).min) << " / " << ms(summarise(r.baseline_cpu).min) << " | "
+       << r.label_differences << " (" << iou.str() << ") | " << std::fixed << std::setprecision(0)
        << double(r.ours_peak) / double(r.faces) << " / "
        << double(r.baseline_peak) / double(r.faces) << " |\n";
   }
-  md << "\n`*`: stopped by the iteration cap (max_iterations) rather than by unchanged labels.\n\n";
+  md << "\n`*`: stopped by the iteration cap (max_iterations) rather than by unchanged labels. "
+        "CPU ms: user + system CPU time of the measuring process (minimum), which waiting for a "
+        "busy CPU does not inflate.\n\n";
 
   md << "### Per stage (ms, minimum over repetitions; ratio = ours / baseline)\n\n";
   md << "| faces | box | |";
