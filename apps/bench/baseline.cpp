@@ -239,7 +239,8 @@ BaselineResult runBaseline(vtkPolyData* mesh, const std::vector<BoxPrompt>& boxe
     for (std::size_t v = 0; v < nf; ++v) labels[face_of[v]] = network.sourceSide(v) ? 1 : 0;
     flow_seconds += watch.lap();
 
-    // component filter: the object's connected part of largest area.
+    // component filter: the object's connected part that the data term holds most strongly
+    // (largest sum of U(0) = 1 - exp(-G / sigma_u)), as GrabCutSolver applies keepLargestComponent.
     if (parameters.keep_largest_component) {
       std::vector<std::int32_t> component(n, -1), queue;
       std::int32_t best = -1, components = 0;
@@ -252,7 +253,7 @@ BaselineResult runBaseline(vtkPolyData* mesh, const std::vector<BoxPrompt>& boxe
         queue.assign(1, face);
         for (std::size_t head = 0; head < queue.size(); ++head) {
           const std::int32_t i = queue[head];
-          part_area += area[i];
+          part_area += background_cost[i];
           for (std::int64_t k = offsets[i]; k < offsets[i + 1]; ++k) {
             const std::int32_t j = links[k].neighbour;
             if (labels[j] && component[j] < 0) component[j] = id, queue.push_back(j);

@@ -35,7 +35,8 @@ struct BaselineResult {
 ///    boost::dijkstra_shortest_paths, U = 1 - exp(-g / <g> / sigma_u); graph_build = a new Boost
 ///    flow graph over F (links into B become sink capacity); max_flow =
 ///    boost::boykov_kolmogorov_max_flow and its colours read back; component_filter = the
-///    largest-area connected part of the object (as grabcut3d::keepLargestComponent), when
+///    connected part of the object with the largest sum of U(0) over its faces (what
+///    GrabCutSolver passes to grabcut3d::keepLargestComponent), when
 ///    Parameters::keep_largest_component is set; F := the labels; stop when they are unchanged
 ///    or after max_iterations solves;
 ///  - output: the object's face indices.
