@@ -37,13 +37,7 @@ int runGenerate(const std::vector<std::string>& arguments) {
       "box-margin", po::value(&spec.box_margin)->default_value(spec.box_margin),
       "loose box enlargement per side, as a fraction of the object's projection")(
       "no-wall", po::bool_switch(&no_wall), "no back wall");
-  po::variables_map values;
-  po::store(po::command_line_parser(arguments).options(options).run(), values);
-  if (values.count("help")) {
-    std::cout << options << "\n";
-    return 0;
-  }
-  po::notify(values);
+  if (!parseArguments(options, arguments)) return 0;
   spec.back_wall = !no_wall;
 
   const SyntheticScene scene = generateSyntheticScene(spec);

@@ -39,13 +39,7 @@ int runRender(const std::vector<std::string>& arguments) {
       "from-prompt (the default with --prompt) or fit (the default without)")(
       "width", po::value(&width)->default_value(width), "image width for --camera fit")(
       "height", po::value(&height)->default_value(height), "image height for --camera fit");
-  po::variables_map values;
-  po::store(po::command_line_parser(arguments).options(options).run(), values);
-  if (values.count("help")) {
-    std::cout << options << "\n";
-    return 0;
-  }
-  po::notify(values);
+  if (!parseArguments(options, arguments)) return 0;
   if (camera_mode.empty()) camera_mode = prompt_path.empty() ? "fit" : "from-prompt";
   if (camera_mode != "fit" && camera_mode != "from-prompt") {
     throw Error("--camera: expected from-prompt or fit, got '" + camera_mode + "'");

@@ -52,13 +52,7 @@ int runSegment(const std::vector<std::string>& arguments) {
       "max-iterations",
       po::value(&parameters.max_iterations)->default_value(parameters.max_iterations),
       "cap on refinement iterations");
-  po::variables_map values;
-  po::store(po::command_line_parser(arguments).options(options).run(), values);
-  if (values.count("help")) {
-    std::cout << options << "\n";
-    return 0;
-  }
-  po::notify(values);
+  if (!parseArguments(options, arguments)) return 0;
   validateParameters(parameters);
 
   // Everything is read and checked before anything is written.
