@@ -235,3 +235,18 @@ TEST(MeshGraph, RandomLinkListsBecomeSortedSymmetricCsr) {
 
 }  // namespace
 }  // namespace grabcut3d
+
+namespace grabcut3d {
+namespace {
+
+// Found by fuzzing: coordinates near FLT_MAX must not overflow to infinity in the geodesics.
+TEST(MeshGraph, HugeCoordinatesGiveFiniteGeodesics) {
+  MeshArrays mesh = testing::grid(1, 1);
+  for (auto& p : mesh.points) p *= 3.0e38f;
+  const SurfaceGraph graph = buildFaceGraph(mesh);
+  ASSERT_EQ(graph.numLinks(), 2);
+  for (double length : graph.geodesic) EXPECT_TRUE(std::isfinite(length));
+}
+
+}  // namespace
+}  // namespace grabcut3d

@@ -238,9 +238,10 @@ SurfaceGraph buildFaceGraph(const MeshArrays& mesh, const std::vector<std::int32
       if (size == 1) ++stats.boundary_edges;
       if (size == 2) ++stats.manifold_edges;
       if (size > 2) ++stats.nonmanifold_edges;
+      // In double before the sum: two floats near FLT_MAX add up to infinity (found by fuzzing).
       const Eigen::Vector3d midpoint =
-          0.5 * (mesh.points[global_vertex[v]] + mesh.points[global_vertex[group->other_vertex]])
-                    .cast<double>();
+          0.5 * (mesh.points[global_vertex[v]].cast<double>() +
+                 mesh.points[global_vertex[group->other_vertex]].cast<double>());
       for (auto x = group; x != group_end; ++x) {
         for (auto y = x + 1; y != group_end; ++y) {
           if (x->face == y->face) continue;
