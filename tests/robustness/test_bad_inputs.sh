@@ -138,6 +138,10 @@ ply_file lies.ply "$square" "3 0 1 2
 3 0 2 3"
 sed -i 's/^element face 2/element face 5/' lies.ply
 check header_lies 2 "lies.ply" lies.ply top.json
+# A header claiming two billion faces in a few bytes: refused before anything is allocated.
+printf 'ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 2000000000\nproperty list uchar int vertex_indices\nend_header\n' > huge.ply
+head -c 36 /dev/zero >> huge.ply
+check header_claims_too_much 2 "huge.ply: the PLY header declares 3 vertex, 2000000000 face" huge.ply top.json
 cp "$source_dir/datasets/demo/scene.ply" scene.xyz
 check unknown_extension 2 "unknown mesh extension '.xyz'" scene.xyz top.json
 check missing_file 2 "missing.ply: No such file" missing.ply top.json

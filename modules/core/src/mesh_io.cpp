@@ -74,6 +74,59 @@ vtkSmartPointer<vtkPolyData> readWithVtk(const std::string& path) {
   return reader->GetOutput();
 }
 
+// A PLY header's element counts, checked against the file size before any parser allocates
+// for them: a header claiming two billion faces in a few bytes must fail with a message, not
+// exhaust the memory. Each element needs at least one byte per property in binary files, and
+// one character and a separator per property in ascii ones.
+void checkPlyHeaderAgainstSize(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line, format;
+  std::vector<std::pair<std::string, double>> elements;  // name, count
+  std::vector<double> minimum_bytes;                     // per element, per item
+  std::size_t header_bytes = 0;
+  while (std::getline(in, line)) {
+    header_bytes += line.size() + 1;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::istringstream words(line);
+    std::string keyword;
+    words >> keyword;
+    if (keyword == "format") words >> format;
+    if (keyword == "element") {
+      std::string name;
+      double count = -1;
+      words >> name >> count;
+      if (!(count >= 0)) throw Error(path + ": PLY header: element '" + name + "' has no count");
+      elements.emplace_back(name, count);
+      minimum_bytes.push_back(0);
+    }
+    if (keyword == "property" && !minimum_bytes.empty()) {
+      std::string type;
+      words >> type;
+      // A list holds at least its count; a scalar at least one byte (binary) or "0 " (ascii).
+      minimum_bytes.back() += format == "ascii" ? 2 : 1;
+      (void)type;
+    }
+    if (keyword == "end_header" || header_bytes > (1u << 20)) break;
+  }
+  if (line != "end_header") return;  // not a whole PLY header: the reader reports it
+  in.seekg(0, std::ios::end);
+  const double file_bytes = static_cast<double>(in.tellg());
+  // The last ascii value may end the file without a separator.
+  double needed = static_cast<double>(header_bytes) - (format == "ascii" ? 1 : 0);
+  std::string what;
+  for (std::size_t e = 0; e < elements.size(); ++e) {
+    needed += elements[e].second * minimum_bytes[e];
+    what += (e ? ", " : "") + std::to_string(static_cast<long long>(elements[e].second)) + " " +
+            elements[e].first;
+  }
+  if (needed > file_bytes) {
+    throw Error(path + ": the PLY header declares " + what + ", which need at least " +
+                std::to_string(static_cast<long long>(needed)) + " bytes, but the file has " +
+                std::to_string(static_cast<long long>(file_bytes)) +
+                " (truncated, or the header lies about its counts)");
+  }
+}
+
 }  // namespace
 
 void requireReadableFile(const std::string& path) {
@@ -135,6 +188,7 @@ pcl::PolygonMesh loadMesh(const std::string& path) {
   requireReadableFile(path);
   pcl::PolygonMesh mesh;
   if (extension == ".ply") {
+    checkPlyHeaderAgainstSize(path);
     pcl::PLYReader reader;
     if (reader.read(path, mesh) < 0) throw Error(path + ": not a readable PLY mesh");
   } else {
