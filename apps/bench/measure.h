@@ -1,7 +1,6 @@
 // Timing and memory measurement for grabcut3d_bench.
 #pragma once
 
-#include <chrono>
 #include <cstdint>
 #include <cstring>
 #include <functional>
@@ -9,24 +8,12 @@
 #include <utility>
 #include <vector>
 
+#include "grabcut3d/stopwatch.h"
+
 namespace grabcut3d::bench {
 
 /// Seconds per stage, in the order the stages ran (the form of SegmentationResult::timings).
 using Stages = std::vector<std::pair<std::string, double>>;
-
-class Stopwatch {
- public:
-  /// Seconds since construction or the previous lap.
-  double lap() {
-    const auto now = std::chrono::steady_clock::now();
-    const double seconds = std::chrono::duration<double>(now - last_).count();
-    last_ = now;
-    return seconds;
-  }
-
- private:
-  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
-};
 
 /// A flat byte buffer to pass a child's results back through a pipe.
 class Buffer {

@@ -1,6 +1,5 @@
 // grabcut3d segment: one mesh, one prompt file, the object's labels (and mesh, and a report).
 
-#include <chrono>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -14,18 +13,11 @@
 #include "grabcut3d/grabcut3d_mesh.h"
 #include "grabcut3d/io.h"
 #include "grabcut3d/prompt_io.h"
+#include "grabcut3d/stopwatch.h"
 
 namespace grabcut3d::cli {
 
 namespace po = boost::program_options;
-
-namespace {
-
-double secondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-}  // namespace
 
 int runSegment(const std::vector<std::string>& arguments) {
   std::string mesh_path, prompt_path, labels_path, output_path, report_path, truth_path;
@@ -60,14 +52,14 @@ int runSegment(const std::vector<std::string>& arguments) {
     if (!path->empty()) requireWritableFilePath(*path);
   }
   const std::vector<BoxPrompt> boxes = readPrompt(prompt_path);
-  const auto load_start = std::chrono::steady_clock::now();
+  Stopwatch watch;
   auto mesh = std::make_shared<pcl::PolygonMesh>(loadMesh(mesh_path));
-  const double load_seconds = secondsSince(load_start);
+  const double load_seconds = watch.lap();
   const std::int64_t num_faces = static_cast<std::int64_t>(mesh->polygons.size());
   std::vector<std::int32_t> truth;
   if (!truth_path.empty()) truth = readLabels(truth_path, num_faces);
 
-  const auto segment_start = std::chrono::steady_clock::now();
+  watch.lap();  // reading the truth file is not segmentation
   GrabCut3DMesh grabcut;
   grabcut.setInputMesh(mesh);
   grabcut.setBoxes(boxes);
@@ -86,7 +78,7 @@ int runSegment(const std::vector<std::string>& arguments) {
     if (message.rfind("mesh: ", 0) == 0) throw Error(mesh_path + ": " + message.substr(6));
     throw;
   }
-  const double total_after_load = secondsSince(segment_start);
+  const double total_after_load = watch.lap();
   const SegmentationResult& result = grabcut.getResult();
   if (result.initial_foreground == 0) {
     throw Error(prompt_path + ": no face of " + mesh_path +

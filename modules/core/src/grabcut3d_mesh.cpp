@@ -1,20 +1,14 @@
 #include "grabcut3d/grabcut3d_mesh.h"
 
-#include <chrono>
 #include <cmath>
 
 #include <vtkPolyData.h>
 
 #include "grabcut3d/error.h"
 #include "grabcut3d/mesh_conversion.h"
+#include "grabcut3d/stopwatch.h"
 
 namespace grabcut3d {
-
-namespace {
-double secondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-}  // namespace
 
 GrabCut3DMesh::GrabCut3DMesh() = default;
 GrabCut3DMesh::~GrabCut3DMesh() = default;
@@ -43,22 +37,22 @@ void GrabCut3DMesh::setInputGraph(const std::shared_ptr<const SurfaceGraph>& gra
 
 void GrabCut3DMesh::prepareArrays() {
   if (arrays_) return;
-  const auto start = std::chrono::steady_clock::now();
+  Stopwatch watch;
   auto arrays = std::make_shared<MeshArrays>(mesh_ ? meshArraysFromPolygonMesh(*mesh_)
                                                    : meshArraysFromPolyData(polydata_));
   if (arrays->numFaces() == 0) throw Error("GrabCut3DMesh: the input mesh has no faces");
   centroids_ = faceCentroids(*arrays);
   arrays_ = std::move(arrays);
-  input_timings_.emplace_back("ingestion", secondsSince(start));
+  input_timings_.emplace_back("ingestion", watch.lap());
 }
 
 std::shared_ptr<const SurfaceGraph> GrabCut3DMesh::getGraph() {
   if (graph_) return graph_;
   if (!mesh_ && !polydata_) throw Error("GrabCut3DMesh: no input; call setInputMesh first");
   prepareArrays();
-  const auto start = std::chrono::steady_clock::now();
+  Stopwatch watch;
   graph_ = std::make_shared<const SurfaceGraph>(buildFaceGraph(*arrays_, &topology_));
-  input_timings_.emplace_back("adjacency", secondsSince(start));
+  input_timings_.emplace_back("adjacency", watch.lap());
   return graph_;
 }
 
@@ -88,47 +82,42 @@ void GrabCut3DMesh::run() {
 }
 
 void GrabCut3DMesh::runOnBoxRegion() {
-  auto start = std::chrono::steady_clock::now();
-  StageTimings timings;
-  auto lap = [&](const char* stage) {
-    timings.emplace_back(stage, secondsSince(start));
-    start = std::chrono::steady_clock::now();
-  };
+  Stopwatch watch;
+  StageTimings region_timings;
   const std::vector<std::uint8_t> inside = insideAllFrusta(centroids_, boxes_);
-  lap("frustum");
+  region_timings.emplace_back("frustum", watch.lap());
   const std::vector<std::int32_t> region = faceRegion(*arrays_, inside);
-  lap("region");
+  region_timings.emplace_back("region", watch.lap());
   auto graph = std::make_shared<const SurfaceGraph>(buildFaceGraph(*arrays_, region, &topology_));
   std::vector<std::uint8_t> region_foreground(region.size());
   for (std::size_t k = 0; k < region.size(); ++k) region_foreground[k] = inside[region[k]];
-  lap("adjacency");
+  region_timings.emplace_back("adjacency", watch.lap());
   result_ = GrabCutSolver(graph, parameters_).segment(region_foreground);
-  start = std::chrono::steady_clock::now();
+  result_.timings.insert(result_.timings.begin(), region_timings.begin(), region_timings.end());
+  watch.lap();
   std::vector<std::uint8_t> labels(inside.size(), 0);
   for (std::size_t k = 0; k < region.size(); ++k) labels[region[k]] = result_.labels[k];
   result_.labels = std::move(labels);
-  lap("labels");
-  result_.timings.insert(result_.timings.begin(), timings.begin(), timings.end() - 1);
-  result_.timings.push_back(timings.back());
+  result_.timings.emplace_back("labels", watch.lap());
 }
 
 void GrabCut3DMesh::segment(pcl::PointIndices& object_faces) {
   run();
-  const auto start = std::chrono::steady_clock::now();
+  Stopwatch watch;
   object_faces.indices.clear();
   for (std::size_t f = 0; f < result_.labels.size(); ++f) {
     if (result_.labels[f]) object_faces.indices.push_back(static_cast<int>(f));
   }
   if (mesh_) object_faces.header = mesh_->header;
-  result_.timings.emplace_back("output", secondsSince(start));
+  result_.timings.emplace_back("output", watch.lap());
 }
 
 void GrabCut3DMesh::segment(pcl::PolygonMesh& object) {
   if (!mesh_) throw Error("GrabCut3DMesh: segment(PolygonMesh&) needs a PCL mesh input");
   run();
-  const auto start = std::chrono::steady_clock::now();
+  Stopwatch watch;
   object = extractFaces(*mesh_, result_.labels);
-  result_.timings.emplace_back("output", secondsSince(start));
+  result_.timings.emplace_back("output", watch.lap());
 }
 
 }  // namespace grabcut3d

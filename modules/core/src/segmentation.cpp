@@ -1,30 +1,16 @@
 #include "grabcut3d/segmentation.h"
 
-#include <chrono>
 #include <cmath>
 #include <limits>
 
 #include "grabcut3d/component_filter.h"
 #include "grabcut3d/error.h"
 #include "grabcut3d/max_flow.h"
+#include "grabcut3d/stopwatch.h"
 
 namespace grabcut3d {
 
 namespace {
-
-class Stopwatch {
- public:
-  /// Seconds since construction or the previous lap.
-  double lap() {
-    const auto now = std::chrono::steady_clock::now();
-    const double seconds = std::chrono::duration<double>(now - last_).count();
-    last_ = now;
-    return seconds;
-  }
-
- private:
-  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
-};
 
 /// The s-t network of the cut: source = object, sink = rest. With hard background (K = inf)
 /// only the initial foreground takes part; the links from it to B become sink capacity, since
