@@ -65,8 +65,8 @@ std::vector<NamedMethod> protocolMethods(const std::string& suite, const Learned
 std::vector<NamedMethod> sweepMethods() {
   std::vector<NamedMethod> methods;
   for (double gamma : {50.0, 150.0, 450.0})
-    for (double sigma_u : {0.5, 1.0, 2.0})
-      for (double sigma_v : {0.5, 1.0, 2.0}) {
+    for (double sigma_u : {0.5, 1.0, 2.0, 4.0})
+      for (double sigma_v : {0.5, 1.0, 2.0, 4.0}) {
         Parameters p;
         p.gamma = gamma, p.sigma_u = sigma_u, p.sigma_v = sigma_v;
         std::ostringstream name;
