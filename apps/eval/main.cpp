@@ -308,6 +308,7 @@ int main(int argc, char** argv) try {
   writeCaseRows(out, evaluator.rows);
   if (!models.empty()) writeModelRows(out, models);
   writeSummary(out, suite, summarize(evaluator.rows, models));
+  writeLosses(out, evaluator.rows);
   writeSortedIouPlot(out, evaluator.rows);
   std::cerr << "grabcut3d_eval: " << evaluator.rows.size() << " rows written to " << out << "\n";
   return 0;

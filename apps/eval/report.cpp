@@ -66,6 +66,40 @@ std::string fixed(const nlohmann::json& x, int digits = 3) {
   return s.str();
 }
 
+// The default method, against which every other is compared case by case.
+const std::string kOurs = "grabcut3d";
+// An IoU difference below this is a tie (noise of a few faces or points).
+constexpr double kClearIouMargin = 0.01;
+
+std::string caseKey(const CaseRow& row) {
+  return row.scene + "|" + row.object + "|" + row.prompt;
+}
+
+std::map<std::string, const CaseRow*> oursByCase(const std::vector<CaseRow>& rows) {
+  std::map<std::string, const CaseRow*> ours;
+  for (const CaseRow& r : rows)
+    if (r.method == kOurs) ours[caseKey(r)] = &r;
+  return ours;
+}
+
+// Counts the cases (same scene, object and prompt) where a method is clearly better or worse
+// than ours: where ours loses, the tables say so.
+void compareWithOurs(const std::vector<const CaseRow*>& group,
+                     const std::map<std::string, const CaseRow*>& ours, nlohmann::json& stats) {
+  if (group.empty() || group.front()->method == kOurs) return;
+  int better = 0, worse = 0, paired = 0;
+  for (const CaseRow* r : group) {
+    const auto it = ours.find(caseKey(*r));
+    if (it == ours.end()) continue;
+    ++paired;
+    better += r->iou > it->second->iou + kClearIouMargin;
+    worse += r->iou < it->second->iou - kClearIouMargin;
+  }
+  if (!paired) return;
+  stats["cases_better_than_grabcut3d"] = better;
+  stats["cases_worse_than_grabcut3d"] = worse;
+}
+
 }  // namespace
 
 std::string summaryKey(const CaseRow& row) {
@@ -83,10 +117,15 @@ nlohmann::json summarize(const std::vector<CaseRow>& rows, const std::vector<Mod
     by_split[summaryKey(r)][r.split].push_back(&r);
     if (r.prompt == "box") protocol_iou[r.method + "|" + r.scene + "|" + r.object] = r.iou;
   }
+  const std::map<std::string, const CaseRow*> ours = oursByCase(rows);
   nlohmann::json methods = nlohmann::json::object();
   for (const auto& [key, group] : groups) {
     nlohmann::json j = iouStats(group);
-    for (const auto& [split, part] : by_split[key]) j[split] = iouStats(part);
+    compareWithOurs(group, ours, j);
+    for (const auto& [split, part] : by_split[key]) {
+      j[split] = iouStats(part);
+      compareWithOurs(part, ours, j[split]);
+    }
     if (key.size() > 7 && key.compare(key.size() - 7, 7, "_jitter") == 0) {
       std::vector<double> change;
       for (const CaseRow* r : group) {
@@ -191,8 +230,8 @@ void writeSummary(const std::string& folder, const std::string& suite,
       if (j.contains(s)) splits.insert(s);
   auto table = [&md](const nlohmann::json& methods, const std::string& split) {
     md << "| method | cases | mean IoU | median IoU | worst IoU | precision | recall | "
-          "area IoU | s/case | failures |\n| --- | ---: | ---: | ---: | ---: | ---: | ---: | "
-          "---: | ---: | ---: |\n";
+          "area IoU | s/case | failures | better / worse than grabcut3d |\n| --- | ---: | ---: "
+          "| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
     for (const auto& [key, all] : methods.items()) {
       const nlohmann::json& j = split.empty() ? all : all.value(split, nlohmann::json());
       if (!j.is_object() || !j.contains("cases") || j["cases"].get<int>() == 0) continue;
@@ -200,7 +239,13 @@ void writeSummary(const std::string& folder, const std::string& suite,
          << fixed(j["median_iou"]) << " | " << fixed(j["worst_iou"]) << " | "
          << fixed(j["mean_precision"]) << " | " << fixed(j["mean_recall"]) << " | "
          << fixed(j["mean_iou_area"]) << " | " << fixed(j["mean_seconds"], 2) << " | "
-         << j["failures"] << " |\n";
+         << j["failures"] << " | ";
+      if (j.contains("cases_better_than_grabcut3d")) {
+        md << j["cases_better_than_grabcut3d"] << " / " << j["cases_worse_than_grabcut3d"];
+      } else {
+        md << "–";
+      }
+      md << " |\n";
     }
     md << "\n";
   };
@@ -233,6 +278,40 @@ void writeSummary(const std::string& folder, const std::string& suite,
          << ", max " << fixed(j["max_abs_iou_change"]) << "\n\n";
     }
   writeTextFileAtomically(folder + "/summary.md", md.str());
+}
+
+void writeLosses(const std::string& folder, const std::vector<CaseRow>& rows) {
+  const std::map<std::string, const CaseRow*> ours = oursByCase(rows);
+  struct Loss {
+    const CaseRow* ours;
+    const CaseRow* peer;
+  };
+  std::map<std::string, Loss> best;  // case -> the peer clearly ahead of ours by most
+  for (const CaseRow& r : rows) {
+    if (r.method.rfind(kOurs, 0) == 0 || r.method == "box_only") continue;
+    const auto it = ours.find(caseKey(r));
+    if (it == ours.end() || r.iou <= it->second->iou + kClearIouMargin) continue;
+    auto [slot, fresh] = best.try_emplace(caseKey(r), Loss{it->second, &r});
+    if (!fresh && r.iou > slot->second.peer->iou) slot->second.peer = &r;
+  }
+  std::vector<Loss> losses;
+  for (const auto& [key, loss] : best) losses.push_back(loss);
+  std::stable_sort(losses.begin(), losses.end(), [](const Loss& a, const Loss& b) {
+    return a.peer->iou - a.ours->iou > b.peer->iou - b.ours->iou;
+  });
+  std::ostringstream md;
+  md << "# Cases where a peer is clearly ahead of grabcut3d\n\n"
+     << "A peer is ahead when its IoU exceeds ours (library defaults) by more than "
+     << kClearIouMargin << " on the same scene, object and prompt; the best such peer per case, "
+     << "largest gap first. " << losses.size() << " cases.\n\n"
+     << "| scene | split | object | prompt | grabcut3d IoU | peer | peer IoU | gap |\n"
+     << "| --- | --- | ---: | --- | ---: | --- | ---: | ---: |\n";
+  for (const Loss& l : losses) {
+    md << "| " << l.ours->scene << " | " << l.ours->split << " | " << l.ours->object << " | "
+       << l.ours->prompt << " | " << fixed(l.ours->iou) << " | " << l.peer->method << " | "
+       << fixed(l.peer->iou) << " | " << fixed(l.peer->iou - l.ours->iou) << " |\n";
+  }
+  writeTextFileAtomically(folder + "/losses.md", md.str());
 }
 
 }  // namespace grabcut3d::eval

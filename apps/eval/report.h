@@ -41,6 +41,10 @@ void writeModelRows(const std::string& folder, const std::vector<ModelRow>& rows
 void writeSummary(const std::string& folder, const std::string& suite,
                   const nlohmann::json& summary);
 
+/// losses.md: every case (scene, object, prompt) where a peer's IoU beats ours (the library
+/// defaults) by more than 0.01, with the best such peer, largest gap first.
+void writeLosses(const std::string& folder, const std::vector<CaseRow>& rows);
+
 /// iou_sorted.png: each summary key's per-case IoU in increasing order (as SHREC'12's figure 7
 /// plots NPRI), one coloured curve per key, y from 0 to 1 with grid lines every 0.1. The PNG
 /// has no text: iou_sorted.legend.txt names the colour of each key.
