@@ -46,9 +46,12 @@ struct Learned {
 std::vector<NamedMethod> protocolMethods(const std::string& suite, const Learned& learned) {
   Parameters one_iteration;
   one_iteration.max_iterations = 1;
+  Parameters paper;  // the paper's method: no component filter
+  paper.keep_largest_component = false;
   std::vector<NamedMethod> methods = {{"box_only", boxOnly()},
                                       {"grabcut3d", grabcut3dMethod(Parameters())},
                                       {"grabcut3d_one_iteration", grabcut3dMethod(one_iteration)},
+                                      {"grabcut3d_paper", grabcut3dMethod(paper)},
                                       {"pcl_mincut", pclMinCut(learned.mincut)},
                                       {"pcl_lccp", pclLccp(learned.lccp)}};
   if (learned.ours_given) methods.push_back({"grabcut3d_learned", grabcut3dMethod(learned.ours)});
