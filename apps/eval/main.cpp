@@ -116,6 +116,7 @@ std::vector<std::uint8_t> scoringMask(const Scene& scene, const Prediction& pred
 
 struct Evaluator {
   std::string suite;
+  std::string images;  // folder for per-case overlays of organized frames ("" = none)
   std::vector<CaseRow> rows;
   std::map<std::string, std::vector<double>> sweep;  // setting -> learn IoUs
 
@@ -140,6 +141,11 @@ struct Evaluator {
     row.iou = count.iou(), row.precision = count.precision(), row.recall = count.recall();
     row.iou_area =
         scene.score_points ? NAN : scoreBinary(predicted, c.truth, scene.graph->areas).iou();
+    if (record && !images.empty() && scene.organized) {
+      writeFrameOverlay(
+          images + "/" + scene.name + "_" + c.object + "_" + method.name + "_" + prompt + ".png",
+          *scene.organized, predicted, c.truth, boxes);
+    }
     if (record) {
       std::cerr << "[" << suite << "] " << scene.name << " object " << c.object << " "
                 << method.name << " (" << prompt << "): IoU " << std::fixed << std::setprecision(3)
@@ -181,7 +187,7 @@ void writeSweep(const std::string& folder,
 }  // namespace
 
 int main(int argc, char** argv) try {
-  std::string suite, data, out, method_list;
+  std::string suite, data, out, method_list, images;
   bool jitter = false, do_sweep = false, tune_peers = false;
   Learned learned;
   std::vector<double> ours(3, NAN);
@@ -198,6 +204,8 @@ int main(int argc, char** argv) try {
       "folders made by grabcut3d generate)")("out", po::value(&out), "output folder (created)")(
       "methods", po::value(&method_list), "comma-separated subset of the methods")(
       "jitter", po::bool_switch(&jitter), "also the fixed set of box jitters")(
+      "images", po::value(&images),
+      "osd: write each case's frame with the prediction marked to this folder (created)")(
       "sweep", po::bool_switch(&do_sweep), "also ours' (gamma, sigma_u, sigma_v) grid, learn part")(
       "tune-peers", po::bool_switch(&tune_peers), "also the peers' parameter grids, learn part")(
       "gamma", po::value(&ours[0]), "grabcut3d_learned: gamma (default the library's)")(
@@ -242,7 +250,8 @@ int main(int argc, char** argv) try {
   std::filesystem::create_directories(out);
   if (!std::filesystem::is_directory(out)) throw Error(out + ": cannot create the folder");
 
-  Evaluator evaluator{suite, {}, {}};
+  if (!images.empty()) std::filesystem::create_directories(images);
+  Evaluator evaluator{suite, images, {}, {}};
   std::vector<NamedMethod> methods;
   for (auto& m : protocolMethods(suite, learned))
     if (selected(only, m.name)) methods.push_back(m);

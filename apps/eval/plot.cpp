@@ -102,4 +102,33 @@ void writeSortedIouPlot(const std::string& folder, const std::vector<CaseRow>& r
   writeTextFileAtomically(folder + "/iou_sorted.legend.txt", legend.str());
 }
 
+void writeFrameOverlay(const std::string& path, const pcl::PointCloud<pcl::PointXYZRGBA>& frame,
+                       const std::vector<std::uint8_t>& predicted,
+                       const std::vector<std::uint8_t>& truth,
+                       const std::vector<BoxPrompt>& boxes) {
+  const int width = int(frame.width), height = int(frame.height);
+  Canvas canvas(width, height);
+  for (int v = 0; v < height; ++v)
+    for (int u = 0; u < width; ++u) {
+      const std::size_t i = std::size_t(v) * width + u;
+      const auto& p = frame[i];
+      // The frame's colour, dimmed so the marks stand out; y flipped (VTK's origin is lower left).
+      Colour c = {static_cast<unsigned char>(p.r / 2), static_cast<unsigned char>(p.g / 2),
+                  static_cast<unsigned char>(p.b / 2)};
+      if (predicted[i] && truth[i]) c = {40, 200, 40};
+      if (predicted[i] && !truth[i]) c = {230, 40, 40};
+      if (!predicted[i] && truth[i]) c = {60, 90, 255};
+      canvas.set(u, height - 1 - v, c);
+    }
+  const Colour yellow = {255, 230, 0};
+  for (const BoxPrompt& box : boxes) {
+    if (!box.camera.world_to_camera.isIdentity()) continue;  // another view's box
+    const double u0 = box.rect.u_min, v0 = height - 1 - box.rect.v_min, u1 = box.rect.u_max,
+                 v1 = height - 1 - box.rect.v_max;
+    canvas.line(u0, v0, u1, v0, yellow, 0), canvas.line(u1, v0, u1, v1, yellow, 0);
+    canvas.line(u1, v1, u0, v1, yellow, 0), canvas.line(u0, v1, u0, v0, yellow, 0);
+  }
+  canvas.save(path);
+}
+
 }  // namespace grabcut3d::eval

@@ -6,7 +6,11 @@
 #include <string>
 #include <vector>
 
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
 #include <nlohmann/json.hpp>
+
+#include "grabcut3d/box_prompt.h"
 
 namespace grabcut3d::eval {
 
@@ -49,5 +53,12 @@ void writeLosses(const std::string& folder, const std::vector<CaseRow>& rows);
 /// plots NPRI), one coloured curve per key, y from 0 to 1 with grid lines every 0.1. The PNG
 /// has no text: iou_sorted.legend.txt names the colour of each key.
 void writeSortedIouPlot(const std::string& folder, const std::vector<CaseRow>& rows);
+
+/// An organized frame's colour image (dimmed) with a prediction marked per pixel: green = object
+/// found, red = wrongly taken, blue = missed; the boxes of the sensor's own camera in yellow.
+/// predicted and truth hold one entry per pixel (row-major).
+void writeFrameOverlay(const std::string& path, const pcl::PointCloud<pcl::PointXYZRGBA>& frame,
+                       const std::vector<std::uint8_t>& predicted,
+                       const std::vector<std::uint8_t>& truth, const std::vector<BoxPrompt>& boxes);
 
 }  // namespace grabcut3d::eval
