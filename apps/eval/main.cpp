@@ -34,7 +34,8 @@ struct NamedMethod {
   Method run;
 };
 
-// Parameters fixed on the learn part (docs/evaluation.md), given on the command line.
+// Parameters given on the command line: the peers' learned on the learn part (docs/evaluation.md),
+// and another setting of ours to compare with the library defaults (grabcut3d_given).
 struct Learned {
   Parameters ours;
   bool ours_given = false;
@@ -54,7 +55,7 @@ std::vector<NamedMethod> protocolMethods(const std::string& suite, const Learned
                                       {"grabcut3d_paper", grabcut3dMethod(paper)},
                                       {"pcl_mincut", pclMinCut(learned.mincut)},
                                       {"pcl_lccp", pclLccp(learned.lccp)}};
-  if (learned.ours_given) methods.push_back({"grabcut3d_learned", grabcut3dMethod(learned.ours)});
+  if (learned.ours_given) methods.push_back({"grabcut3d_given", grabcut3dMethod(learned.ours)});
   if (suite == "osd") {
     methods.push_back({"pcl_grabcut", pclGrabCut(GrabCutOptions())});
     GrabCutOptions textbook;
@@ -208,9 +209,9 @@ int main(int argc, char** argv) try {
       "osd: write each case's frame with the prediction marked to this folder (created)")(
       "sweep", po::bool_switch(&do_sweep), "also ours' (gamma, sigma_u, sigma_v) grid, learn part")(
       "tune-peers", po::bool_switch(&tune_peers), "also the peers' parameter grids, learn part")(
-      "gamma", po::value(&ours[0]), "grabcut3d_learned: gamma (default the library's)")(
-      "sigma-u", po::value(&ours[1]), "grabcut3d_learned: sigma_u")("sigma-v", po::value(&ours[2]),
-                                                                    "grabcut3d_learned: sigma_v")(
+      "gamma", po::value(&ours[0]), "grabcut3d_given: gamma (default the library's)")(
+      "sigma-u", po::value(&ours[1]), "grabcut3d_given: sigma_u")("sigma-v", po::value(&ours[2]),
+                                                                  "grabcut3d_given: sigma_v")(
       "mincut-radius",
       po::value(&learned.mincut.radius_factor)->default_value(learned.mincut.radius_factor),
       "pcl_mincut radius factor")(
@@ -266,7 +267,7 @@ int main(int argc, char** argv) try {
       for (const NamedMethod& m : methods) {
         evaluator.run(c, m, "box", c.box);
         const bool ours_or_floor =
-            m.name == "grabcut3d" || m.name == "grabcut3d_learned" || m.name == "box_only";
+            m.name == "grabcut3d" || m.name == "grabcut3d_given" || m.name == "box_only";
         if (ours_or_floor && !c.two_views.empty()) evaluator.run(c, m, "two_views", c.two_views);
         if (ours_or_floor && !c.depth.empty()) evaluator.run(c, m, "depth", c.depth);
         if ((ours_or_floor || m.name == "pcl_lccp") && m.name != "box_only" && !c.tight.empty())
