@@ -2,7 +2,8 @@
 # config (which includes this file through find_dependency-style calls).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
-find_package(PCL 1.13 REQUIRED COMPONENTS common io)
+# search, kdtree, features, surface: the cloud module (neighbour graphs, normals, organized meshing).
+find_package(PCL 1.13 REQUIRED COMPONENTS common io search kdtree features surface)
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel FiltersCore FiltersSources
   IOPLY IOGeometry IOLegacy IOXML)

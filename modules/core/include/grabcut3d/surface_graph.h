@@ -13,7 +13,7 @@ namespace grabcut3d {
 /// Shapes, with n = numNodes() and m = number of directed links (twice the undirected ones):
 ///   positions    n   node position: a face's centroid (a point for clouds)
 ///   normals      n   unit normal (zero vector where it is undefined, e.g. a degenerate face)
-///   areas        n   face area (1 for points)
+///   areas        n   face area (for clouds: the surface a point stands for, see cloud_graph.h)
 ///   offsets      n+1 links of node i are [offsets[i], offsets[i+1])
 ///   neighbors    m   the node at the other end of each link
 ///   geodesic     m   d_delta of the link: centroid -> shared-edge midpoint -> centroid for faces,
