@@ -3,6 +3,7 @@
 grabcut3d_add_module(core
   SOURCES
     src/box_prompt.cpp
+    src/box_region.cpp
     src/component_filter.cpp
     src/data_term.cpp
     src/edge_weights.cpp
@@ -11,6 +12,7 @@ grabcut3d_add_module(core
     src/mesh_conversion.cpp
     src/mesh_graph.cpp
     src/mesh_io.cpp
+    src/mesh_view.cpp
     src/parameters.cpp
     src/prompt_io.cpp
     src/segmentation.cpp

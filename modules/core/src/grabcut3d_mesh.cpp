@@ -4,8 +4,10 @@
 
 #include <vtkPolyData.h>
 
+#include "grabcut3d/box_region.h"
 #include "grabcut3d/error.h"
 #include "grabcut3d/mesh_conversion.h"
+#include "grabcut3d/mesh_view.h"
 #include "grabcut3d/stopwatch.h"
 
 namespace grabcut3d {
@@ -16,8 +18,8 @@ GrabCut3DMesh::~GrabCut3DMesh() = default;
 void GrabCut3DMesh::setInputMesh(const pcl::PolygonMesh::ConstPtr& mesh) {
   mesh_ = mesh;
   polydata_ = nullptr;
-  arrays_.reset();
-  centroids_.clear();
+  view_.reset();
+  vertex_scan_ = {};
   graph_.reset();
   graph_from_user_ = false;
   input_timings_.clear();
@@ -35,23 +37,23 @@ void GrabCut3DMesh::setInputGraph(const std::shared_ptr<const SurfaceGraph>& gra
   topology_ = {};
 }
 
-void GrabCut3DMesh::prepareArrays() {
-  if (arrays_) return;
+void GrabCut3DMesh::prepareInput() {
+  if (view_) return;
   Stopwatch watch;
-  auto arrays = std::make_shared<MeshArrays>(mesh_ ? meshArraysFromPolygonMesh(*mesh_)
-                                                   : meshArraysFromPolyData(polydata_));
-  if (arrays->numFaces() == 0) throw Error("GrabCut3DMesh: the input mesh has no faces");
-  centroids_ = faceCentroids(*arrays);
-  arrays_ = std::move(arrays);
+  MeshView view = mesh_ ? viewOfPolygonMesh(*mesh_) : viewOfPolyData(polydata_);
+  if (view.num_faces == 0) throw Error("GrabCut3DMesh: the input mesh has no faces");
+  vertex_scan_ = scanVertices(view);
+  view_ = std::move(view);
   input_timings_.emplace_back("ingestion", watch.lap());
 }
 
 std::shared_ptr<const SurfaceGraph> GrabCut3DMesh::getGraph() {
   if (graph_) return graph_;
   if (!mesh_ && !polydata_) throw Error("GrabCut3DMesh: no input; call setInputMesh first");
-  prepareArrays();
+  prepareInput();
   Stopwatch watch;
-  graph_ = std::make_shared<const SurfaceGraph>(buildFaceGraph(*arrays_, &topology_));
+  // The whole graph needs the whole mesh as flat arrays: one copy, counted with the adjacency.
+  graph_ = std::make_shared<const SurfaceGraph>(buildFaceGraph(toMeshArrays(*view_), &topology_));
   input_timings_.emplace_back("adjacency", watch.lap());
   return graph_;
 }
@@ -63,7 +65,7 @@ void GrabCut3DMesh::initCompute() {
   if (boxes_.empty()) throw Error("GrabCut3DMesh: no boxes; call setBoxes with at least one box");
   for (std::size_t b = 0; b < boxes_.size(); ++b) validateBoxPrompt(boxes_[b], b);
   validateParameters(parameters_);
-  if (!graph_from_user_) prepareArrays();
+  if (!graph_from_user_) prepareInput();
 }
 
 void GrabCut3DMesh::run() {
@@ -84,19 +86,17 @@ void GrabCut3DMesh::run() {
 void GrabCut3DMesh::runOnBoxRegion() {
   Stopwatch watch;
   StageTimings region_timings;
-  const std::vector<std::uint8_t> inside = insideAllFrusta(centroids_, boxes_);
+  const std::vector<std::int32_t> inside = facesInsideAllFrusta(*view_, vertex_scan_, boxes_);
   region_timings.emplace_back("frustum", watch.lap());
-  const std::vector<std::int32_t> region = faceRegion(*arrays_, inside);
+  const BoxRegion region = boxRegion(*view_, inside);
   region_timings.emplace_back("region", watch.lap());
-  auto graph = std::make_shared<const SurfaceGraph>(buildFaceGraph(*arrays_, region, &topology_));
-  std::vector<std::uint8_t> region_foreground(region.size());
-  for (std::size_t k = 0; k < region.size(); ++k) region_foreground[k] = inside[region[k]];
+  auto graph = std::make_shared<const SurfaceGraph>(buildFaceGraph(region.mesh, &topology_));
   region_timings.emplace_back("adjacency", watch.lap());
-  result_ = GrabCutSolver(graph, parameters_).segment(region_foreground);
+  result_ = GrabCutSolver(graph, parameters_).segment(region.foreground);
   result_.timings.insert(result_.timings.begin(), region_timings.begin(), region_timings.end());
   watch.lap();
-  std::vector<std::uint8_t> labels(inside.size(), 0);
-  for (std::size_t k = 0; k < region.size(); ++k) labels[region[k]] = result_.labels[k];
+  std::vector<std::uint8_t> labels(static_cast<std::size_t>(view_->num_faces), 0);
+  for (std::size_t k = 0; k < region.faces.size(); ++k) labels[region.faces[k]] = result_.labels[k];
   result_.labels = std::move(labels);
   result_.timings.emplace_back("labels", watch.lap());
 }

@@ -7,6 +7,8 @@
 #include <Eigen/Geometry>
 
 #include "grabcut3d/error.h"
+#include "mesh_errors.h"
+#include "polygon_geometry.h"
 
 namespace grabcut3d {
 
@@ -16,11 +18,6 @@ void MeshArrays::addFace(std::initializer_list<std::int32_t> vertices) {
 }
 
 namespace {
-
-[[noreturn]] void throwNotFinite(std::int32_t vertex) {
-  throw Error("mesh: vertex " + std::to_string(vertex) +
-              " has a non-finite coordinate (NaN or infinity); expected finite x, y, z");
-}
 
 // `faces`: the subset to check, in increasing order; nullptr checks every face (and then every
 // vertex, used or not, once).
@@ -36,64 +33,28 @@ void validateMesh(const MeshArrays& mesh, const std::vector<std::int32_t>* faces
       throw Error("mesh: the face subset must list faces in increasing order, without repeats");
     }
     const std::int64_t size = mesh.face_offsets[f + 1] - mesh.face_offsets[f];
-    if (size < 3) {
-      throw Error("mesh: face " + std::to_string(f) + " has " + std::to_string(size) +
-                  " vertices; a face needs at least 3");
-    }
+    if (size < 3) detail::throwTooFewCorners(f, size);
     for (std::int64_t k = mesh.face_offsets[f]; k < mesh.face_offsets[f + 1]; ++k) {
       const std::int32_t v = mesh.face_vertices[k];
-      if (v < 0 || v >= mesh.numPoints()) {
-        throw Error("mesh: face " + std::to_string(f) + " names vertex " + std::to_string(v) +
-                    ", outside the " + std::to_string(mesh.numPoints()) + " vertices");
-      }
-      if (faces && !mesh.points[v].allFinite()) throwNotFinite(v);
+      if (v < 0 || v >= mesh.numPoints()) detail::throwVertexOutOfRange(f, v, mesh.numPoints());
+      if (faces && !mesh.points[v].allFinite()) detail::throwNotFinite(v);
     }
   }
   if (!faces) {
     for (std::int32_t v = 0; v < mesh.numPoints(); ++v) {
-      if (!mesh.points[v].allFinite()) throwNotFinite(v);
+      if (!mesh.points[v].allFinite()) detail::throwNotFinite(v);
     }
   }
 }
 
-// Area-weighted centroid of the fan triangulation, Newell normal and area of one polygon.
+// Centroid, normal and area of face f (polygon_geometry.h).
 void faceGeometry(const MeshArrays& mesh, std::int32_t f, Eigen::Vector3d& centroid,
                   Eigen::Vector3d& normal, double& area) {
-  const std::int64_t begin = mesh.face_offsets[f], end = mesh.face_offsets[f + 1];
-  const Eigen::Vector3d origin = mesh.points[mesh.face_vertices[begin]].cast<double>();
-  if (end - begin == 3) {
-    // Triangles, nearly every face: Newell's sum and the fan reduce to one cross product.
-    const Eigen::Vector3d a = mesh.points[mesh.face_vertices[begin + 1]].cast<double>() - origin;
-    const Eigen::Vector3d b = mesh.points[mesh.face_vertices[begin + 2]].cast<double>() - origin;
-    const Eigen::Vector3d cross = a.cross(b);
-    const double length = cross.norm();
-    area = 0.5 * length;
-    normal = length > 0.0 ? Eigen::Vector3d(cross / length) : Eigen::Vector3d::Zero();
-    centroid = origin + (a + b) / 3.0;
-    return;
-  }
-  Eigen::Vector3d newell = Eigen::Vector3d::Zero();
-  Eigen::Vector3d weighted = Eigen::Vector3d::Zero();
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  double fan_area = 0.0;
-  for (std::int64_t k = begin; k < end; ++k) {
-    const Eigen::Vector3d a = mesh.points[mesh.face_vertices[k]].cast<double>() - origin;
-    const std::int64_t next = (k + 1 == end) ? begin : k + 1;
-    const Eigen::Vector3d b = mesh.points[mesh.face_vertices[next]].cast<double>() - origin;
-    newell += a.cross(b);
-    mean += a;
-    if (k > begin && next != begin) {
-      const double triangle = 0.5 * a.cross(b).norm();
-      weighted += triangle * (a + b) / 3.0;
-      fan_area += triangle;
-    }
-  }
-  const double length = newell.norm();
-  area = 0.5 * length;
-  normal = length > 0.0 ? Eigen::Vector3d(newell / length) : Eigen::Vector3d::Zero();
-  // A degenerate polygon has no area to weight by: its vertex mean is the natural centre.
-  centroid = origin + (fan_area > 0.0 ? Eigen::Vector3d(weighted / fan_area)
-                                      : Eigen::Vector3d(mean / double(end - begin)));
+  const std::int32_t* corners = mesh.face_vertices.data() + mesh.face_offsets[f];
+  detail::polygonGeometry(
+      mesh.face_offsets[f + 1] - mesh.face_offsets[f],
+      [&](std::int64_t k) -> Eigen::Vector3d { return mesh.points[corners[k]].cast<double>(); },
+      centroid, normal, area);
 }
 
 // One polygon side, bucketed under its smaller vertex index.
@@ -106,18 +67,10 @@ struct HalfEdge {
 }  // namespace
 
 Eigen::Vector3d faceCentroid(const MeshArrays& mesh, std::int32_t face) {
-  const std::int64_t begin = mesh.face_offsets[face];
-  if (mesh.face_offsets[face + 1] - begin == 3) {
-    // faceGeometry's triangle centroid, operation for operation, without the normal.
-    const Eigen::Vector3d origin = mesh.points[mesh.face_vertices[begin]].cast<double>();
-    const Eigen::Vector3d a = mesh.points[mesh.face_vertices[begin + 1]].cast<double>() - origin;
-    const Eigen::Vector3d b = mesh.points[mesh.face_vertices[begin + 2]].cast<double>() - origin;
-    return origin + (a + b) / 3.0;
-  }
-  Eigen::Vector3d centroid, normal;
-  double area;
-  faceGeometry(mesh, face, centroid, normal, area);
-  return centroid;
+  const std::int32_t* corners = mesh.face_vertices.data() + mesh.face_offsets[face];
+  return detail::polygonCentroid(
+      mesh.face_offsets[face + 1] - mesh.face_offsets[face],
+      [&](std::int64_t k) -> Eigen::Vector3d { return mesh.points[corners[k]].cast<double>(); });
 }
 
 std::vector<Eigen::Vector3d> faceCentroids(const MeshArrays& mesh) {

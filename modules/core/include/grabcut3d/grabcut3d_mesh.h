@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include <pcl/PointIndices.h>
@@ -9,6 +10,7 @@
 
 #include "grabcut3d/box_prompt.h"
 #include "grabcut3d/mesh_graph.h"
+#include "grabcut3d/mesh_view.h"
 #include "grabcut3d/parameters.h"
 #include "grabcut3d/segmentation.h"
 #include "grabcut3d/surface_graph.h"
@@ -28,7 +30,8 @@ namespace grabcut3d {
 ///
 /// Only the faces inside the boxes' frusta and the faces sharing an edge with them take part
 /// (the rest is hard background), so the cost follows the box, not the scene: the mesh is read
-/// into flat arrays once per input, and each segment() builds the graph of the box region only.
+/// in place (mesh_view.h; the input must stay unchanged while it is set), and each segment()
+/// finds the box region (box_region.h) and builds the graph of that region only.
 /// The labels are those of the whole-mesh graph (setRestrictToBoxRegion(false)); see
 /// the README ("Only the box region is computed") for why, and for the one exception (orientation
 /// repair of inconsistently wound meshes is decided within the region). Errors (no input, no boxes,
@@ -84,12 +87,12 @@ class GrabCut3DMesh {
  private:
   void run();
   void runOnBoxRegion();
-  void prepareArrays();
+  void prepareInput();
 
   pcl::PolygonMesh::ConstPtr mesh_;
   vtkSmartPointer<vtkPolyData> polydata_;
-  std::shared_ptr<const MeshArrays> arrays_;   // the mesh input as flat arrays
-  std::vector<Eigen::Vector3d> centroids_;     // per face, for the frustum test
+  std::optional<MeshView> view_;               // the mesh input, read in place
+  VertexScan vertex_scan_;                     // of view_, for the frustum test
   std::shared_ptr<const SurfaceGraph> graph_;  // the whole graph, or the user's
   bool graph_from_user_ = false;
   bool restrict_to_box_region_ = true;
