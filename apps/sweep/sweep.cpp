@@ -1,6 +1,6 @@
 // grabcut3d_sweep: the parameter sweep behind the defaults (docs/parameters.md). For every
-// (sigma_v, sigma_u) pair it segments every object of every generated scene from its loose box
-// and prints the mean, the worst and the count below 0.95 of the per-object IoU.
+// (gamma, sigma_v, sigma_u) triple it segments every object of every generated scene from its loose
+// box and prints the mean, the worst and the count below 0.95 of the per-object IoU.
 
 #include <iomanip>
 #include <iostream>
@@ -44,11 +44,13 @@ struct SceneCase {
 
 int main(int argc, char** argv) try {
   std::string faces_list = "30000,100000,300000", seed_list = "1,3,5", noise_list = "0,0.1,0.3";
-  std::string sigma_v_list = "0.5,0.75,1,1.5", sigma_u_list = "1";
+  std::string sigma_v_list = "0.5,0.75,1,1.5", sigma_u_list = "1",
+              gamma_list = std::to_string(Parameters().gamma);
   bool no_filter = false;
   po::options_description options(
       "usage: grabcut3d_sweep [--faces LIST] [--seeds LIST] [--noise LIST] [--sigma-v LIST] "
-      "[--sigma-u LIST] [--no-filter]\n\nLists are comma-separated. Odd seeds have the back "
+      "[--sigma-u LIST] [--gamma LIST] [--no-filter]\n\nLists are comma-separated. Odd seeds have "
+      "the back "
       "wall, even seeds not.\n\noptions");
   options.add_options()("help,h", "show this help")(
       "faces", po::value(&faces_list)->default_value(faces_list), "scene sizes")(
@@ -56,6 +58,7 @@ int main(int argc, char** argv) try {
       "noise", po::value(&noise_list)->default_value(noise_list), "vertex noise, in voxels")(
       "sigma-v", po::value(&sigma_v_list)->default_value(sigma_v_list), "sigma_v values")(
       "sigma-u", po::value(&sigma_u_list)->default_value(sigma_u_list), "sigma_u values")(
+      "gamma", po::value(&gamma_list)->default_value(gamma_list), "gamma values")(
       "no-filter", po::bool_switch(&no_filter), "without the largest-component filter");
   po::variables_map values;
   po::store(po::parse_command_line(argc, argv, options), values);
@@ -81,33 +84,35 @@ int main(int argc, char** argv) try {
       }
     }
   }
-  std::cout << "| sigma_v | sigma_u | objects | mean IoU | worst IoU | below 0.95 |\n"
-            << "| --- | --- | --- | --- | --- | --- |\n";
-  for (double sigma_v : parseList<double>(sigma_v_list, "sigma-v")) {
-    for (double sigma_u : parseList<double>(sigma_u_list, "sigma-u")) {
-      Parameters parameters;
-      parameters.sigma_v = sigma_v;
-      parameters.sigma_u = sigma_u;
-      parameters.keep_largest_component = !no_filter;
-      double sum = 0, worst = 1;
-      int count = 0, below = 0;
-      for (const SceneCase& c : cases) {
-        const GrabCutSolver solver(c.graph, parameters);
-        for (const SyntheticObject& object : c.scene.objects) {
-          const SegmentationResult result =
-              solver.segment(std::vector<BoxPrompt>{object.loose_box});
-          std::vector<std::uint8_t> truth(c.scene.face_labels.size());
-          for (std::size_t f = 0; f < truth.size(); ++f)
-            truth[f] = c.scene.face_labels[f] == object.label;
-          const double iou = scoreBinary(result.labels, truth).iou();
-          sum += iou, worst = std::min(worst, iou), ++count, below += iou < 0.95;
+  std::cout << "| gamma | sigma_v | sigma_u | objects | mean IoU | worst IoU | below 0.95 |\n"
+            << "| --- | --- | --- | --- | --- | --- | --- |\n";
+  for (double gamma : parseList<double>(gamma_list, "gamma"))
+    for (double sigma_v : parseList<double>(sigma_v_list, "sigma-v")) {
+      for (double sigma_u : parseList<double>(sigma_u_list, "sigma-u")) {
+        Parameters parameters;
+        parameters.gamma = gamma;
+        parameters.sigma_v = sigma_v;
+        parameters.sigma_u = sigma_u;
+        parameters.keep_largest_component = !no_filter;
+        double sum = 0, worst = 1;
+        int count = 0, below = 0;
+        for (const SceneCase& c : cases) {
+          const GrabCutSolver solver(c.graph, parameters);
+          for (const SyntheticObject& object : c.scene.objects) {
+            const SegmentationResult result =
+                solver.segment(std::vector<BoxPrompt>{object.loose_box});
+            std::vector<std::uint8_t> truth(c.scene.face_labels.size());
+            for (std::size_t f = 0; f < truth.size(); ++f)
+              truth[f] = c.scene.face_labels[f] == object.label;
+            const double iou = scoreBinary(result.labels, truth).iou();
+            sum += iou, worst = std::min(worst, iou), ++count, below += iou < 0.95;
+          }
         }
+        std::cout << std::fixed << std::setprecision(4) << "| " << gamma << " | " << sigma_v
+                  << " | " << sigma_u << " | " << count << " | " << sum / count << " | " << worst
+                  << " | " << below << " |\n";
       }
-      std::cout << std::fixed << std::setprecision(4) << "| " << sigma_v << " | " << sigma_u
-                << " | " << count << " | " << sum / count << " | " << worst << " | " << below
-                << " |\n";
     }
-  }
   return 0;
 } catch (const std::exception& error) {
   std::cerr << "grabcut3d_sweep: " << error.what() << "\n";
