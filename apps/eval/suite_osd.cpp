@@ -4,11 +4,12 @@
 #include <map>
 
 #include <pcl/io/pcd_io.h>
-#include <pcl/surface/organized_fast_mesh.h>
 #include <Eigen/Geometry>
 
 #include "grabcut3d/error.h"
+#include "grabcut3d/frame_camera.h"
 #include "grabcut3d/io.h"
+#include "grabcut3d/organized_mesh.h"
 #include "grabcut3d/prompt_protocol.h"
 #include "suites.h"
 
@@ -38,32 +39,17 @@ std::vector<Case> loadFrame(const std::string& path) {
     if (scene->valid_points[i] && p.label / 10 >= 2) object_of[i] = int(p.label / 10) - 1;
   }
 
-  pcl::OrganizedFastMesh<pcl::PointXYZRGBA> mesher;
-  mesher.setInputCloud(scene->organized);
-  mesher.setTriangulationType(pcl::OrganizedFastMesh<pcl::PointXYZRGBA>::TRIANGLE_ADAPTIVE_CUT);
-  std::vector<pcl::Vertices> polygons;
-  mesher.reconstruct(polygons);
-  scene->mesh.points.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto& p = labelled[i];
-    // Invalid pixels are never used by a face; (0, 0, 0) keeps the mesh finite.
-    scene->mesh.points[i] =
-        scene->valid_points[i] ? Eigen::Vector3f(p.x, p.y, p.z) : Eigen::Vector3f::Zero();
+  try {
+    scene->mesh = organizedMeshArrays(*scene->organized, scene->valid_points);
+  } catch (const Error& error) {
+    throw Error(path + ": " + error.what());
   }
-  for (const auto& polygon : polygons) {
-    bool ok = polygon.vertices.size() >= 3;
-    for (auto v : polygon.vertices) ok = ok && scene->valid_points[v];
-    if (!ok) continue;
-    for (auto v : polygon.vertices) scene->mesh.face_vertices.push_back(std::int32_t(v));
-    scene->mesh.face_offsets.push_back(std::int64_t(scene->mesh.face_vertices.size()));
-  }
-  if (scene->mesh.numFaces() == 0) throw Error(path + ": OrganizedFastMesh made no face");
   finishScene(*scene);
 
   std::map<int, std::vector<std::size_t>> objects;
   for (std::size_t i = 0; i < n; ++i)
     if (object_of[i] > 0) objects[object_of[i]].push_back(i);
-  const PinholeCamera sensor;  // fx = fy = 525, cx = 319.5, cy = 239.5, identity pose
+  const PinholeCamera sensor = kinectCamera(640, 480);  // fx = fy = 525, identity pose
   std::vector<Case> cases;
   for (const auto& [k, pixels] : objects) {
     Case c;
