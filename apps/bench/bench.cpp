@@ -1,8 +1,9 @@
 // grabcut3d_bench (issue 5): for generated scenes of 10k to 10M faces and object 1's tight and
-// loose boxes, times every stage of GrabCut3DMesh against a paper-faithful baseline built from
-// VTK and Boost (baseline.h), on the same input and the same energy; measures the working
-// memory; and times our max-flow against Boost's and PCL's Boykov-Kolmogorov on the very same
-// networks. Writes bench.md, bench.json and bench.png to --out. See docs/benchmarks.md.
+// loose boxes (and, on large scenes, a small box of about 20k faces), times every stage of
+// GrabCut3DMesh against a paper-faithful baseline built from VTK and Boost (baseline.h), on the
+// same input and the same energy; measures the working memory; and times our max-flow against
+// Boost's and PCL's Boykov-Kolmogorov on the very same networks. Writes bench.md, bench.json and
+// bench.png to --out. See docs/benchmarks.md.
 
 #include <sys/utsname.h>
 #include <unistd.h>
@@ -25,10 +26,12 @@
 
 #include "baseline.h"
 #include "flow_compare.h"
+#include "grabcut3d/box_region.h"
 #include "grabcut3d/error.h"
 #include "grabcut3d/grabcut3d_mesh.h"
 #include "grabcut3d/io.h"
 #include "grabcut3d/mesh_conversion.h"
+#include "grabcut3d/mesh_view.h"
 #include "grabcut3d/synthetic_scene.h"
 #include "measure.h"
 #include "report.h"
@@ -91,6 +94,24 @@ vtkSmartPointer<vtkPolyData> toPolyData(const MeshArrays& mesh) {
   return polydata;
 }
 
+// Every page of the mesh's arrays, as a process that had just loaded it would have them.
+void touchMesh(vtkPolyData* polydata, const pcl::PolygonMesh* mesh) {
+  auto touch_array = [](vtkDataArray* array) {
+    if (array)
+      touchPages(array->GetVoidPointer(0),
+                 static_cast<std::size_t>(array->GetDataSize()) * array->GetDataTypeSize());
+  };
+  touch_array(polydata->GetPoints()->GetData());
+  touch_array(polydata->GetPolys()->GetOffsetsArray());
+  touch_array(polydata->GetPolys()->GetConnectivityArray());
+  if (mesh) {
+    touchPages(mesh->cloud.data.data(), mesh->cloud.data.size());
+    touchPages(mesh->polygons.data(), mesh->polygons.size() * sizeof(pcl::Vertices));
+    for (const pcl::Vertices& polygon : mesh->polygons)
+      touchPages(polygon.vertices.data(), polygon.vertices.size() * sizeof(std::uint32_t));
+  }
+}
+
 // The 1, 5 and 15 minute load averages: other work on the machine (builds) shows here.
 std::string loadAverage() {
   std::ifstream file("/proc/loadavg");
@@ -145,6 +166,34 @@ void writeOutputs(const std::vector<CaseRecord>& records, const nlohmann::json& 
   }
 }
 
+// `box` with its rectangle scaled by `scale` about its centre.
+BoxPrompt scaledBox(const BoxPrompt& box, double scale) {
+  BoxPrompt scaled = box;
+  const double u = 0.5 * (box.rect.u_min + box.rect.u_max),
+               v = 0.5 * (box.rect.v_min + box.rect.v_max);
+  const double half_width = 0.5 * scale * (box.rect.u_max - box.rect.u_min);
+  const double half_height = 0.5 * scale * (box.rect.v_max - box.rect.v_min);
+  scaled.rect = {u - half_width, v - half_height, u + half_width, v + half_height};
+  return scaled;
+}
+
+// The small prompt of the 10M target: `box` shrunk about its centre until it holds about
+// `faces` faces (bisection on the scale, counting F with the core's frustum test; untimed).
+BoxPrompt boxHolding(const MeshArrays& mesh, const BoxPrompt& box, std::int64_t faces) {
+  const MeshView view = viewOfMeshArrays(mesh);
+  const VertexScan scan = scanVertices(view);
+  auto count = [&](double scale) {
+    return static_cast<std::int64_t>(
+        facesInsideAllFrusta(view, scan, {scaledBox(box, scale)}).size());
+  };
+  double low = 0.0, high = 1.0;
+  for (int step = 0; step < 30 && high - low > 1e-4; ++step) {
+    const double middle = 0.5 * (low + high);
+    (count(middle) < faces ? low : high) = middle;
+  }
+  return scaledBox(box, high);
+}
+
 std::int64_t countDifferences(const std::vector<std::int32_t>& a,
                               const std::vector<std::int32_t>& b, double& iou) {
   std::vector<std::int32_t> common, either;
@@ -160,8 +209,9 @@ int main(int argc, char** argv) try {
   std::string sizes_text = "10k,100k,362k,1M,3M,10M", out = "bench_out", input = "vtk";
   std::string plot_from;
   int repeat = 3, big_repeat = 1, seed = 1;
+  std::int64_t small_box_faces = 20000;
   double big_from = 3e6;
-  bool quick = false, no_baseline = false, no_flow = false, no_plot = false;
+  bool quick = false, no_baseline = false, no_flow = false, no_plot = false, no_touch = false;
   po::options_description options(
       "usage: grabcut3d_bench [--sizes LIST | --quick] [--repeat N] [--big-repeat N] "
       "[--out DIR]\n\nScenes from the synthetic generator (object 1's tight and loose boxes); "
@@ -177,6 +227,9 @@ int main(int argc, char** argv) try {
       "faces or more (ours always gets --repeat)")(
       "big-from", po::value(&big_from)->default_value(big_from), "see --big-repeat")(
       "seed", po::value(&seed)->default_value(seed), "generator seed")(
+      "small-box-faces", po::value(&small_box_faces)->default_value(small_box_faces),
+      "also run a 'small' box (object 1's tight box shrunk about its centre to hold about this "
+      "many faces) on every scene whose tight box holds more than twice as many; 0: never")(
       "input", po::value(&input)->default_value(input),
       "what ours is given: vtk (the same vtkPolyData as the baseline) or pcl (a "
       "pcl::PolygonMesh)")("out", po::value(&out)->default_value(out),
@@ -184,6 +237,9 @@ int main(int argc, char** argv) try {
       "no-baseline", po::bool_switch(&no_baseline), "skip the baseline pipeline")(
       "no-flow", po::bool_switch(&no_flow), "skip the max-flow comparison")(
       "no-plot", po::bool_switch(&no_plot), "do not draw the plot")(
+      "no-touch", po::bool_switch(&no_touch),
+      "do not touch the mesh's pages in each child before the timer (then every run also pays "
+      "the first access of a forked process to each inherited page)")(
       "plot-from", po::value(&plot_from), "only draw the plot of an existing bench.json");
   po::variables_map values;
   po::store(po::parse_command_line(argc, argv, options), values);
@@ -222,6 +278,7 @@ int main(int argc, char** argv) try {
     return command;
   }();
   machine["input"] = input;
+  machine["input_pages_touched_before_timing"] = !no_touch;
 
   const Parameters parameters;  // the defaults: keep_largest_component on, for both pipelines
   {
@@ -266,38 +323,51 @@ int main(int argc, char** argv) try {
     releaseFreeMemory();
     const std::int64_t rss_loaded = statusBytes("VmRSS");
 
-    for (const char* box_name : {"tight", "loose"}) {
-      const SyntheticObject& object = scene.objects.at(0);
-      const std::vector<BoxPrompt> boxes = {std::string(box_name) == "tight" ? object.tight_box
-                                                                             : object.loose_box};
+    const SyntheticObject& object = scene.objects.at(0);
+    std::vector<std::pair<std::string, BoxPrompt>> prompts = {{"tight", object.tight_box},
+                                                              {"loose", object.loose_box}};
+    if (small_box_faces > 0) {
+      const MeshView view = viewOfMeshArrays(scene.mesh);
+      const std::size_t tight_faces =
+          facesInsideAllFrusta(view, scanVertices(view), {object.tight_box}).size();
+      if (static_cast<std::int64_t>(tight_faces) > 2 * small_box_faces)
+        prompts.emplace_back("small", boxHolding(scene.mesh, object.tight_box, small_box_faces));
+    }
+    for (const auto& [box_name, box] : prompts) {
+      const std::vector<BoxPrompt> boxes = {box};
       CaseRecord record;
       record.size_label = size.label;
       record.faces = faces;
       record.box = box_name;
       record.rss_loaded = rss_loaded;
       std::vector<std::int32_t> ours_object, baseline_object;
+      const std::function<void()> prepare_child = [&] {
+        if (!no_touch) touchMesh(polydata, pcl_mesh.get());
+      };
       for (int r = 0; r < repeat; ++r) {
-        ChildRun run = runInChild([&](Buffer& out) {
-          Stopwatch total;
-          GrabCut3DMesh grabcut;
-          if (pcl_mesh)
-            grabcut.setInputMesh(pcl_mesh);
-          else
-            grabcut.setInputPolyData(polydata);
-          grabcut.setBoxes(boxes);
-          grabcut.setParameters(parameters);
-          pcl::PointIndices object_faces;
-          grabcut.segment(object_faces);
-          out.put<double>(total.lap());
-          const SegmentationResult& result = grabcut.getResult();
-          out.putStages(result.timings);
-          out.put<int>(result.iterations);
-          out.put<std::uint8_t>(result.converged);
-          out.put<std::int64_t>(result.initial_foreground);
-          std::vector<std::int32_t> indices(object_faces.indices.begin(),
-                                            object_faces.indices.end());
-          out.putVector(r == 0 ? indices : std::vector<std::int32_t>{});
-        });
+        ChildRun run = runInChild(
+            [&](Buffer& out) {
+              Stopwatch total;
+              GrabCut3DMesh grabcut;
+              if (pcl_mesh)
+                grabcut.setInputMesh(pcl_mesh);
+              else
+                grabcut.setInputPolyData(polydata);
+              grabcut.setBoxes(boxes);
+              grabcut.setParameters(parameters);
+              pcl::PointIndices object_faces;
+              grabcut.segment(object_faces);
+              out.put<double>(total.lap());
+              const SegmentationResult& result = grabcut.getResult();
+              out.putStages(result.timings);
+              out.put<int>(result.iterations);
+              out.put<std::uint8_t>(result.converged);
+              out.put<std::int64_t>(result.initial_foreground);
+              std::vector<std::int32_t> indices(object_faces.indices.begin(),
+                                                object_faces.indices.end());
+              out.putVector(r == 0 ? indices : std::vector<std::int32_t>{});
+            },
+            prepare_child);
         record.ours_total.push_back(run.payload.get<double>());
         record.ours_cpu.push_back(run.cpu_seconds);
         record.ours_stages.push_back(run.payload.getStages());
@@ -308,17 +378,19 @@ int main(int argc, char** argv) try {
         record.ours_peak = std::max(record.ours_peak, run.peak_working);
 
         if (no_baseline || r >= baseline_repeat) continue;
-        ChildRun base = runInChild([&](Buffer& out) {
-          Stopwatch total;
-          const BaselineResult result = runBaseline(polydata, boxes, parameters);
-          out.put<double>(total.lap());
-          out.putStages(result.timings);
-          out.put<int>(result.iterations);
-          out.put<std::uint8_t>(result.converged);
-          out.put<std::int64_t>(result.initial_foreground);
-          out.put<double>(result.first_flow);
-          out.putVector(r == 0 ? result.object : std::vector<std::int32_t>{});
-        });
+        ChildRun base = runInChild(
+            [&](Buffer& out) {
+              Stopwatch total;
+              const BaselineResult result = runBaseline(polydata, boxes, parameters);
+              out.put<double>(total.lap());
+              out.putStages(result.timings);
+              out.put<int>(result.iterations);
+              out.put<std::uint8_t>(result.converged);
+              out.put<std::int64_t>(result.initial_foreground);
+              out.put<double>(result.first_flow);
+              out.putVector(r == 0 ? result.object : std::vector<std::int32_t>{});
+            },
+            prepare_child);
         record.baseline_total.push_back(base.payload.get<double>());
         record.baseline_cpu.push_back(base.cpu_seconds);
         record.baseline_stages.push_back(base.payload.getStages());

@@ -111,7 +111,16 @@ void releaseFreeMemory() {
   ::malloc_trim(0);
 }
 
-ChildRun runInChild(const std::function<void(Buffer&)>& work) {
+void touchPages(const void* data, std::size_t bytes) {
+  const auto* bytes_begin = static_cast<const volatile unsigned char*>(data);
+  unsigned char sum = 0;
+  for (std::size_t offset = 0; offset < bytes; offset += 4096) sum += bytes_begin[offset];
+  if (bytes > 0) sum += bytes_begin[bytes - 1];
+  (void)sum;
+}
+
+ChildRun runInChild(const std::function<void(Buffer&)>& work,
+                    const std::function<void()>& prepare) {
   releaseFreeMemory();
   std::cout.flush();
   std::cerr.flush();
@@ -124,6 +133,7 @@ ChildRun runInChild(const std::function<void(Buffer&)>& work) {
     ::close(fds[0]);
     Buffer out;
     try {
+      if (prepare) prepare();
       if (!resetPeak()) throw std::runtime_error("cannot write /proc/self/clear_refs");
       const std::int64_t before = statusBytes("VmRSS");
       Buffer payload;

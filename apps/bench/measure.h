@@ -75,7 +75,15 @@ struct ChildRun {
 /// VmHWM to the current VmRSS), reads VmRSS, runs the work, and reads VmHWM. The parent's pages
 /// (the loaded mesh) are resident in the child from the start, so the difference is what the
 /// work itself allocated and touched. Throws when the child fails (its message is relayed).
-ChildRun runInChild(const std::function<void(Buffer&)>& work);
+/// `prepare`, when given, runs in the child first, outside the measurement (see touchPages).
+ChildRun runInChild(const std::function<void(Buffer&)>& work,
+                    const std::function<void()>& prepare = {});
+
+/// Reads one byte of every page of [data, data + bytes). A forked child pays a fault the first
+/// time it touches each page it inherited (about 6 us per 4 KiB page on this VM: its page
+/// tables are built lazily), which a process that loaded the mesh itself has already paid
+/// while loading; touching the input before the timer keeps that harness cost out.
+void touchPages(const void* data, std::size_t bytes);
 
 /// Returns the parent's free heap to the system (malloc_trim), so that a child's allocations
 /// cannot be served from pages already resident, which would hide them from the peak.

@@ -308,7 +308,9 @@ bool writePlot(const nlohmann::json& report, const std::string& path, std::strin
       {"ours, tight box", "ours_seconds", "tight", 31, 119, 180, 3.0f, vtkPen::SOLID_LINE},
       {"ours, loose box", "ours_seconds", "loose", 31, 119, 180, 2.0f, vtkPen::DASH_LINE},
       {"baseline, tight box", "baseline_seconds", "tight", 214, 39, 40, 3.0f, vtkPen::SOLID_LINE},
-      {"baseline, loose box", "baseline_seconds", "loose", 214, 39, 40, 2.0f, vtkPen::DASH_LINE}};
+      {"baseline, loose box", "baseline_seconds", "loose", 214, 39, 40, 2.0f, vtkPen::DASH_LINE},
+      {"ours, small box", "ours_seconds", "small", 44, 160, 44, 2.0f, vtkPen::DOT_LINE},
+      {"baseline, small box", "baseline_seconds", "small", 255, 127, 14, 2.0f, vtkPen::DOT_LINE}};
 
   vtkNew<vtkContextView> view;
   view->GetRenderWindow()->SetOffScreenRendering(1);
