@@ -1,1 +1,4 @@
-grabcut3d_add_module(synthetic SOURCES src/synthetic_scene.cpp PUBLIC_DEPENDS grabcut3d::core PRIVATE_DEPENDS VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore)
+grabcut3d_add_module(synthetic
+  SOURCES src/synthetic_frame.cpp src/synthetic_scene.cpp
+  PUBLIC_DEPENDS grabcut3d::core
+  PRIVATE_DEPENDS VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore)
