@@ -57,6 +57,42 @@ void faceGeometry(const MeshArrays& mesh, std::int32_t f, Eigen::Vector3d& centr
       centroid, normal, area);
 }
 
+// Sorts each node's links by neighbour and merges the links of faces sharing several edges
+// into one, keeping the smallest geodesic: what assignLinks makes of a link list.
+void sortAndMergeLinks(SurfaceGraph& graph) {
+  std::vector<std::int64_t>& offsets = graph.offsets;
+  std::int64_t written = 0, begin = 0;
+  for (std::int32_t i = 0; i < graph.numNodes(); ++i) {
+    const std::int64_t end = offsets[i + 1];
+    // A face has a handful of links: an insertion sort.
+    for (std::int64_t k = begin + 1; k < end; ++k) {
+      const std::int32_t neighbor = graph.neighbors[k];
+      const double geodesic = graph.geodesic[k];
+      std::int64_t j = k;
+      for (; j > begin && graph.neighbors[j - 1] > neighbor; --j) {
+        graph.neighbors[j] = graph.neighbors[j - 1];
+        graph.geodesic[j] = graph.geodesic[j - 1];
+      }
+      graph.neighbors[j] = neighbor;
+      graph.geodesic[j] = geodesic;
+    }
+    offsets[i] = written;
+    for (std::int64_t k = begin; k < end; ++k) {
+      if (written > offsets[i] && graph.neighbors[written - 1] == graph.neighbors[k]) {
+        graph.geodesic[written - 1] = std::min(graph.geodesic[written - 1], graph.geodesic[k]);
+      } else {
+        graph.neighbors[written] = graph.neighbors[k];
+        graph.geodesic[written] = graph.geodesic[k];
+        ++written;
+      }
+    }
+    begin = end;
+  }
+  offsets[graph.numNodes()] = written;
+  graph.neighbors.resize(static_cast<std::size_t>(written));
+  graph.geodesic.resize(static_cast<std::size_t>(written));
+}
+
 // One polygon side, bucketed under its smaller vertex index.
 struct HalfEdge {
   std::int32_t other_vertex;  // the larger index
@@ -168,29 +204,60 @@ SurfaceGraph buildFaceGraph(const MeshArrays& mesh, const std::vector<std::int32
   }
   local_vertex = {};
 
-  LinkList links;
-  links.source.reserve(sides.size());
-  links.target.reserve(sides.size());
-  links.geodesic.reserve(sides.size());
-  // Whether two faces walk their shared manifold edge the same way (a winding disagreement).
-  std::vector<std::int32_t> manifold_a, manifold_b;
-  std::vector<std::uint8_t> manifold_same_direction;
+  // Buckets hold a vertex's few sides: an insertion sort, stable so faces stay in order. Then
+  // visit(v, group, group_end) for each edge: the sides of v sharing their other vertex.
+  using SideIterator = std::vector<HalfEdge>::iterator;
+  auto for_each_edge = [&](auto&& visit) {
+    for (std::int32_t v = 0; v < num_points; ++v) {
+      const auto first = sides.begin() + bucket[v], last = sides.begin() + bucket[v + 1];
+      for (auto group = first; group != last;) {
+        auto group_end = group;
+        while (group_end != last && group_end->other_vertex == group->other_vertex) ++group_end;
+        visit(v, group, group_end);
+        group = group_end;
+      }
+    }
+  };
   for (std::int32_t v = 0; v < num_points; ++v) {
     const auto first = sides.begin() + bucket[v], last = sides.begin() + bucket[v + 1];
-    // Buckets hold a vertex's few sides: an insertion sort, stable so faces stay in order.
     for (auto i = first; i != last; ++i) {
       const HalfEdge side = *i;
       auto j = i;
       for (; j != first && (j - 1)->other_vertex > side.other_vertex; --j) *j = *(j - 1);
       *j = side;
     }
-    for (auto group = first; group != last;) {
-      auto group_end = group;
-      while (group_end != last && group_end->other_vertex == group->other_vertex) ++group_end;
-      const std::ptrdiff_t size = group_end - group;
-      if (size == 1) ++stats.boundary_edges;
-      if (size == 2) ++stats.manifold_edges;
-      if (size > 2) ++stats.nonmanifold_edges;
+  }
+  // The links go straight into the CSR arrays: one pass counts each face's links, a second
+  // writes them. Cheaper than a link list sorted afterwards, mostly in memory first touched.
+  std::vector<std::int64_t>& offsets = graph.offsets;
+  offsets.assign(static_cast<std::size_t>(num_faces) + 1, 0);
+  std::size_t num_manifold = 0;
+  for_each_edge([&](std::int32_t, SideIterator group, SideIterator group_end) {
+    const std::ptrdiff_t size = group_end - group;
+    if (size == 1) ++stats.boundary_edges;
+    if (size == 2) ++stats.manifold_edges;
+    if (size > 2) ++stats.nonmanifold_edges;
+    for (auto x = group; x != group_end; ++x) {
+      for (auto y = x + 1; y != group_end; ++y) {
+        if (x->face == y->face) continue;
+        ++offsets[x->face + 1];
+        ++offsets[y->face + 1];
+        num_manifold += size == 2;
+      }
+    }
+  });
+  for (std::int32_t f = 0; f < num_faces; ++f) offsets[f + 1] += offsets[f];
+  graph.neighbors.resize(static_cast<std::size_t>(offsets.back()));
+  graph.geodesic.resize(static_cast<std::size_t>(offsets.back()));
+  // Whether two faces walk their shared manifold edge the same way (a winding disagreement).
+  std::vector<std::int32_t> manifold_a, manifold_b;
+  std::vector<std::uint8_t> manifold_same_direction;
+  manifold_a.reserve(num_manifold);
+  manifold_b.reserve(num_manifold);
+  manifold_same_direction.reserve(num_manifold);
+  {
+    std::vector<std::int64_t> fill(offsets.begin(), offsets.end() - 1);
+    for_each_edge([&](std::int32_t v, SideIterator group, SideIterator group_end) {
       // In double before the sum: two floats near FLT_MAX add up to infinity (found by fuzzing).
       const Eigen::Vector3d midpoint =
           0.5 * (mesh.points[global_vertex[v]].cast<double>() +
@@ -200,23 +267,20 @@ SurfaceGraph buildFaceGraph(const MeshArrays& mesh, const std::vector<std::int32
           if (x->face == y->face) continue;
           const double length = (graph.positions[x->face] - midpoint).norm() +
                                 (midpoint - graph.positions[y->face]).norm();
-          links.source.push_back(x->face);
-          links.target.push_back(y->face);
-          links.geodesic.push_back(length);
-          links.source.push_back(y->face);
-          links.target.push_back(x->face);
-          links.geodesic.push_back(length);
-          if (size == 2) {
+          graph.neighbors[fill[x->face]] = y->face;
+          graph.geodesic[fill[x->face]++] = length;
+          graph.neighbors[fill[y->face]] = x->face;
+          graph.geodesic[fill[y->face]++] = length;
+          if (group_end - group == 2) {
             manifold_a.push_back(x->face);
             manifold_b.push_back(y->face);
             manifold_same_direction.push_back(x->forward == y->forward);
           }
         }
       }
-      group = group_end;
-    }
+    });
   }
-  assignLinks(links, graph);
+  sortAndMergeLinks(graph);
 
   // Orientation: propagate a flip bit across manifold edges (flip differs where the windings
   // agree), one breadth-first walk per component over a CSR of the manifold edges.
