@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "grabcut3d/error.h"
+#include "grabcut3d/stopwatch.h"
 #include "mesh_errors.h"
 #include "mesh_view_access.h"
 #include "polygon_geometry.h"
@@ -60,12 +61,13 @@ std::vector<Plane> frustumPlanes(const BoxPrompt& box, double max_abs) {
 // per box): per vertex the planes it lies outside of, per face the AND over its corners.
 template <typename Code>
 std::vector<std::int32_t> insideAllFrusta(const MeshView& view, const VertexScan& scan,
-                                          const std::vector<BoxPrompt>& boxes) {
+                                          const std::vector<BoxPrompt>& boxes,
+                                          std::vector<Code>& outside) {
   const std::size_t pretested = std::min(boxes.size(), sizeof(Code));
   std::vector<std::vector<Plane>> planes;
   for (std::size_t b = 0; b < pretested; ++b)
     planes.push_back(frustumPlanes(boxes[b], scan.max_abs_coordinate));
-  std::vector<Code> outside(static_cast<std::size_t>(view.num_points));
+  outside.resize(static_cast<std::size_t>(view.num_points));
   std::vector<std::int32_t> inside;
   detail::visitMeshView(view, [&](const auto& points, const auto& faces) {
     for (std::int32_t v = 0; v < view.num_points; ++v) {
@@ -110,24 +112,77 @@ std::vector<std::int32_t> insideAllFrusta(const MeshView& view, const VertexScan
   return inside;
 }
 
-}  // namespace
-
-std::vector<std::int32_t> facesInsideAllFrusta(const MeshView& view, const VertexScan& scan,
-                                               const std::vector<BoxPrompt>& boxes) {
+// F with the narrowest code that holds every box (boxes beyond 8 get only the exact test);
+// with one box, `marks` gets the per-vertex codes, for regionOf to reuse.
+std::vector<std::int32_t> insideAllFrusta(const MeshView& view, const VertexScan& scan,
+                                          const std::vector<BoxPrompt>& boxes,
+                                          std::vector<std::uint8_t>& marks) {
   if (boxes.empty()) throw Error("no box given: at least one box prompt is needed");
   for (std::size_t b = 0; b < boxes.size(); ++b) validateBoxPrompt(boxes[b], b);
-  // The narrowest code that holds every box (the boxes beyond 8 get only the exact test).
-  if (boxes.size() == 1) return insideAllFrusta<std::uint8_t>(view, scan, boxes);
-  if (boxes.size() == 2) return insideAllFrusta<std::uint16_t>(view, scan, boxes);
-  if (boxes.size() <= 4) return insideAllFrusta<std::uint32_t>(view, scan, boxes);
-  return insideAllFrusta<std::uint64_t>(view, scan, boxes);
+  if (boxes.size() == 1) return insideAllFrusta<std::uint8_t>(view, scan, boxes, marks);
+  if (boxes.size() == 2) {
+    std::vector<std::uint16_t> outside;
+    return insideAllFrusta(view, scan, boxes, outside);
+  }
+  if (boxes.size() <= 4) {
+    std::vector<std::uint32_t> outside;
+    return insideAllFrusta(view, scan, boxes, outside);
+  }
+  std::vector<std::uint64_t> outside;
+  return insideAllFrusta(view, scan, boxes, outside);
 }
 
-BoxRegion boxRegion(const MeshView& view, const std::vector<std::int32_t>& foreground_faces) {
+// Region vertex -> its index in the region's mesh: an open-addressing table sized by the
+// region, since an array over the scene's vertices would be memory first touched at every run.
+class VertexNumbering {
+ public:
+  explicit VertexNumbering(std::size_t expected) { resize(expected); }
+
+  /// The index of scene vertex v, assigning `size()` to a vertex not seen before.
+  std::int32_t indexOf(std::int32_t v, bool& added) {
+    if (2 * (size_ + 1) > slots_.size()) resize(slots_.size());
+    std::size_t slot = hash(v);
+    for (; slots_[slot].first >= 0; slot = (slot + 1) & mask_) {
+      if (slots_[slot].first == v) {
+        added = false;
+        return slots_[slot].second;
+      }
+    }
+    slots_[slot] = {v, static_cast<std::int32_t>(size_)};
+    added = true;
+    return static_cast<std::int32_t>(size_++);
+  }
+
+ private:
+  std::size_t hash(std::int32_t v) const {
+    return (static_cast<std::uint32_t>(v) * 2654435761u) & mask_;
+  }
+  void resize(std::size_t entries) {
+    std::size_t capacity = 16;
+    while (capacity < 2 * entries) capacity *= 2;
+    std::vector<std::pair<std::int32_t, std::int32_t>> old(capacity, {-1, -1});
+    old.swap(slots_);
+    mask_ = capacity - 1;
+    for (const auto& [key, value] : old) {
+      if (key < 0) continue;
+      std::size_t slot = hash(key);
+      while (slots_[slot].first >= 0) slot = (slot + 1) & mask_;
+      slots_[slot] = {key, value};
+    }
+  }
+
+  std::vector<std::pair<std::int32_t, std::int32_t>> slots_;
+  std::size_t mask_ = 0, size_ = 0;
+};
+
+// boxRegion with `marks` as the per-vertex scratch (any content, resized here).
+BoxRegion regionOf(const MeshView& view, const std::vector<std::int32_t>& foreground_faces,
+                   std::vector<std::uint8_t>& marks) {
   BoxRegion region;
-  // Per vertex: kUnused, kForeground (a corner of F), then its index in the region's mesh.
-  constexpr std::int32_t kUnused = -1, kForeground = -2;
-  std::vector<std::int32_t> vertex(static_cast<std::size_t>(view.num_points), kUnused);
+  // Per vertex: 1 for a corner of F.
+  marks.assign(static_cast<std::size_t>(view.num_points), 0);
+  std::vector<std::uint8_t>& vertex = marks;
+  constexpr std::uint8_t kForeground = 1;
   detail::visitMeshView(view, [&](const auto& points, const auto& faces) {
     auto corner_vertex = [&](std::int64_t f, std::int64_t k) {
       const std::int64_t v = faces.corners(f)[k];
@@ -155,19 +210,46 @@ BoxRegion boxRegion(const MeshView& view, const std::vector<std::int32_t>& foreg
     if (next != foreground_faces.size())
       throw Error("box region: the foreground faces must be increasing, without repeats");
     MeshArrays& mesh = region.mesh;
+    std::size_t corners = 0;
+    for (std::int32_t f : region.faces) corners += static_cast<std::size_t>(faces.size(f));
     mesh.face_offsets.reserve(region.faces.size() + 1);
+    mesh.face_vertices.reserve(corners);
+    // A closed triangle mesh has about one vertex per two faces, six corners per vertex.
+    VertexNumbering numbering(corners / 5 + 1);
     for (std::int32_t f : region.faces) {
       for (std::int64_t k = 0; k < faces.size(f); ++k) {
-        std::int32_t& local = vertex[corner_vertex(f, k)];
-        if (local < 0) {
-          local = mesh.numPoints();
-          mesh.points.push_back(points[faces.corners(f)[k]]);
-        }
-        mesh.face_vertices.push_back(local);
+        const std::int32_t v = corner_vertex(f, k);
+        bool added = false;
+        mesh.face_vertices.push_back(numbering.indexOf(v, added));
+        if (added) mesh.points.push_back(points[v]);
       }
       mesh.face_offsets.push_back(static_cast<std::int64_t>(mesh.face_vertices.size()));
     }
   });
+  return region;
+}
+
+}  // namespace
+
+std::vector<std::int32_t> facesInsideAllFrusta(const MeshView& view, const VertexScan& scan,
+                                               const std::vector<BoxPrompt>& boxes) {
+  std::vector<std::uint8_t> marks;
+  return insideAllFrusta(view, scan, boxes, marks);
+}
+
+BoxRegion boxRegion(const MeshView& view, const std::vector<std::int32_t>& foreground_faces) {
+  std::vector<std::uint8_t> marks;
+  return regionOf(view, foreground_faces, marks);
+}
+
+BoxRegion findBoxRegion(const MeshView& view, const VertexScan& scan,
+                        const std::vector<BoxPrompt>& boxes, StageTimings* timings) {
+  Stopwatch watch;
+  std::vector<std::uint8_t> marks;  // the frustum codes, then the marks of F's corners
+  const std::vector<std::int32_t> inside = insideAllFrusta(view, scan, boxes, marks);
+  if (timings) timings->emplace_back("frustum", watch.lap());
+  BoxRegion region = regionOf(view, inside, marks);
+  if (timings) timings->emplace_back("region", watch.lap());
   return region;
 }
 

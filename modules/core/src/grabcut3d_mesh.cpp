@@ -86,10 +86,8 @@ void GrabCut3DMesh::run() {
 void GrabCut3DMesh::runOnBoxRegion() {
   Stopwatch watch;
   StageTimings region_timings;
-  const std::vector<std::int32_t> inside = facesInsideAllFrusta(*view_, vertex_scan_, boxes_);
-  region_timings.emplace_back("frustum", watch.lap());
-  const BoxRegion region = boxRegion(*view_, inside);
-  region_timings.emplace_back("region", watch.lap());
+  const BoxRegion region = findBoxRegion(*view_, vertex_scan_, boxes_, &region_timings);
+  watch.lap();
   auto graph = std::make_shared<const SurfaceGraph>(buildFaceGraph(region.mesh, &topology_));
   region_timings.emplace_back("adjacency", watch.lap());
   result_ = GrabCutSolver(graph, parameters_).segment(region.foreground);

@@ -6,6 +6,7 @@
 #include "grabcut3d/box_prompt.h"
 #include "grabcut3d/mesh_graph.h"
 #include "grabcut3d/mesh_view.h"
+#include "grabcut3d/segmentation.h"
 
 namespace grabcut3d {
 
@@ -37,5 +38,10 @@ struct BoxRegion {
 /// The region of `foreground_faces` (increasing face indices, e.g. facesInsideAllFrusta's).
 /// Throws Error for a corner index outside the vertices.
 BoxRegion boxRegion(const MeshView& view, const std::vector<std::int32_t>& foreground_faces);
+
+/// Both steps, sharing one per-vertex scratch array (memory first touched costs time); with
+/// `timings`, appends the stages "frustum" and "region".
+BoxRegion findBoxRegion(const MeshView& view, const VertexScan& scan,
+                        const std::vector<BoxPrompt>& boxes, StageTimings* timings = nullptr);
 
 }  // namespace grabcut3d
