@@ -1,11 +1,13 @@
 add_executable(grabcut3d
   main.cpp
+  capture_command.cpp
+  frame_image.cpp
   generate_command.cpp
   render_command.cpp
   segment_command.cpp)
 target_link_libraries(grabcut3d PRIVATE
-  grabcut3d::core grabcut3d::synthetic grabcut3d::evaluation grabcut3d::viewer
-  VTK::RenderingCore VTK::RenderingOpenGL2
+  grabcut3d::core grabcut3d::cloud grabcut3d::synthetic grabcut3d::evaluation grabcut3d::viewer
+  VTK::IOImage VTK::RenderingCore VTK::RenderingOpenGL2
   Boost::program_options nlohmann_json::nlohmann_json)
 target_compile_options(grabcut3d PRIVATE -Wall -Wextra)
 # `render` creates render windows: VTK's object factories pick the OpenGL implementation.

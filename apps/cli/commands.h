@@ -20,5 +20,6 @@ bool parseArguments(const boost::program_options::options_description& options,
 int runSegment(const std::vector<std::string>& arguments);
 int runGenerate(const std::vector<std::string>& arguments);
 int runRender(const std::vector<std::string>& arguments);
+int runCapture(const std::vector<std::string>& arguments);
 
 }  // namespace grabcut3d::cli

@@ -2,16 +2,20 @@
 
 #include <sys/stat.h>
 
+#include <cmath>
+#include <cstdio>
 #include <iostream>
 
 #include <boost/program_options.hpp>
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "grabcut3d/cloud_io.h"
 #include "grabcut3d/error.h"
 #include "grabcut3d/io.h"
 #include "grabcut3d/mesh_conversion.h"
 #include "grabcut3d/prompt_io.h"
+#include "grabcut3d/synthetic_frame.h"
 #include "grabcut3d/synthetic_scene.h"
 
 namespace grabcut3d::cli {
@@ -22,11 +26,19 @@ int runGenerate(const std::vector<std::string>& arguments) {
   SyntheticSceneSpec spec;
   std::string folder;
   bool no_wall = false;
+  int frames = 0;
+  double frame_noise = 1.0, orbit_degrees = 4.0;
   po::options_description options(
       "usage: grabcut3d generate --out DIR [--faces N] [--objects K] [--noise X] [--seed S]\n\n"
       "Writes DIR/scene.ply (binary PLY), DIR/scene.truth.txt (per face: 0 support, k object k),\n"
       "DIR/object_K.prompt.json (a loose box per object), DIR/object_K.tight.prompt.json and\n"
-      "DIR/scene.json (what was generated). The same options give the same files.\n\noptions");
+      "DIR/scene.json (what was generated). The same options give the same files.\n"
+      "--frames N adds a depth-camera capture: DIR/frames/frame_000.pcd ... (organized 640 x 480\n"
+      "XYZRGBA clouds in the camera's coordinates, millimetre depth with Kinect-like noise) seen\n"
+      "from object 1's box camera turning about the object by --orbit degrees per frame, "
+      "per-pixel\n"
+      "truth DIR/frames/frame_000.truth.txt (0 none or support, k object k) and the box of\n"
+      "object 1 in frame 0's pixels, DIR/frames/rect.txt (u0,v0,u1,v1).\n\noptions");
   options.add_options()("help,h", "show this help")("out", po::value(&folder)->required(),
                                                     "output folder (created if missing)")(
       "faces", po::value(&spec.target_faces)->default_value(spec.target_faces),
@@ -36,7 +48,12 @@ int runGenerate(const std::vector<std::string>& arguments) {
       "seed", po::value(&spec.seed)->default_value(spec.seed), "random seed")(
       "box-margin", po::value(&spec.box_margin)->default_value(spec.box_margin),
       "loose box enlargement per side, as a fraction of the object's projection")(
-      "no-wall", po::bool_switch(&no_wall), "no back wall");
+      "no-wall", po::bool_switch(&no_wall), "no back wall")(
+      "frames", po::value(&frames)->default_value(frames), "depth frames to render (0: none)")(
+      "frame-noise", po::value(&frame_noise)->default_value(frame_noise),
+      "depth noise of the frames, in units of the Kinect v1's")(
+      "orbit", po::value(&orbit_degrees)->default_value(orbit_degrees),
+      "camera turn between frames, degrees");
   if (!parseArguments(options, arguments)) return 0;
   spec.back_wall = !no_wall;
 
@@ -71,6 +88,34 @@ int runGenerate(const std::vector<std::string>& arguments) {
          {"faces", faces},
          {"prompt", "object_" + std::to_string(object.label) + ".prompt.json"},
          {"tight_prompt", "object_" + std::to_string(object.label) + ".tight.prompt.json"}});
+  }
+  if (frames < 0 || frames > 10000) throw Error("--frames must lie in [0, 10000]");
+  if (frames > 0) {
+    const std::string frame_folder = folder + "/frames";
+    ::mkdir(frame_folder.c_str(), 0755);
+    const SyntheticObject& target = scene.objects.front();
+    for (int k = 0; k < frames; ++k) {
+      const PinholeCamera camera =
+          orbitCamera(target.loose_box.camera, target.centre, k * orbit_degrees * M_PI / 180.0);
+      const SyntheticFrame frame = renderSyntheticFrame(scene, camera, frame_noise, spec.seed + k);
+      char stem[32];
+      std::snprintf(stem, sizeof stem, "/frame_%03d", k);
+      savePCD(frame_folder + stem + ".pcd", syntheticFrameCloud(frame));
+      std::vector<std::int32_t> truth(frame.labels);
+      for (auto& label : truth) label = std::max(label, 0);
+      writeLabels(frame_folder + stem + ".truth.txt", truth);
+    }
+    const PixelRect& r = target.loose_box.rect;
+    writeTextFileAtomically(frame_folder + "/rect.txt",
+                            std::to_string(int(std::floor(r.u_min))) + "," +
+                                std::to_string(int(std::floor(r.v_min))) + "," +
+                                std::to_string(int(std::ceil(r.u_max))) + "," +
+                                std::to_string(int(std::ceil(r.v_max))) + "\n");
+    manifest["frames"] = {{"count", frames},
+                          {"folder", "frames"},
+                          {"object", target.label},
+                          {"noise", frame_noise},
+                          {"orbit_degrees", orbit_degrees}};
   }
   writeTextFileAtomically(folder + "/scene.json", manifest.dump(2) + "\n");
   std::cout << "scene: " << scene.mesh.numFaces() << " faces, " << scene.objects.size()

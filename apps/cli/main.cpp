@@ -21,6 +21,7 @@ constexpr const char* kUsage =
     "  segment    segment a mesh with the boxes of a prompt file\n"
     "  generate   write a synthetic scene with ground truth and one prompt per object\n"
     "  render     draw a scene, its segmentation and its boxes into a PNG (needs X or xvfb-run)\n"
+    "  capture    extract the object in a box from organized depth frames (.pcd), frame by frame\n"
     "\n"
     "Run 'grabcut3d COMMAND --help' for the options of a command.\n";
 
@@ -58,6 +59,7 @@ int main(int argc, char** argv) {
     if (command == "segment") return grabcut3d::cli::runSegment(arguments);
     if (command == "generate") return grabcut3d::cli::runGenerate(arguments);
     if (command == "render") return grabcut3d::cli::runRender(arguments);
+    if (command == "capture") return grabcut3d::cli::runCapture(arguments);
     std::cerr << "grabcut3d: unknown command '" << command << "'\n\n" << kUsage;
     return 2;
   } catch (const grabcut3d::Error& error) {

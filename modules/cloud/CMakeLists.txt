@@ -1,12 +1,15 @@
 # Point clouds and organized depth frames: the neighbour graph of a cloud (kNN or radius, PCL's
 # KdTree and normal estimation) for the core's solver, GrabCut3DCloud, the PCL-style class, and
 # the meshing and camera of organized frames.
-find_package(PCL 1.13 REQUIRED COMPONENTS common search kdtree features surface)
+find_package(PCL 1.13 REQUIRED COMPONENTS common io search kdtree features surface)
 grabcut3d_add_module(cloud
   SOURCES
     src/cloud_graph.cpp
+    src/cloud_io.cpp
     src/frame_camera.cpp
     src/grabcut3d_cloud.cpp
     src/organized_mesh.cpp
   PUBLIC_DEPENDS
-    grabcut3d::core pcl_common pcl_search pcl_kdtree pcl_features pcl_surface)
+    grabcut3d::core pcl_common pcl_search pcl_kdtree pcl_features pcl_surface
+  PRIVATE_DEPENDS
+    pcl_io)

@@ -18,3 +18,13 @@ if(GRABCUT3D_BUILD_APPS)
     set_tests_properties(eval_${suite} PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
   endforeach()
 endif()
+# grabcut3d capture on a generated capture (always) and on real Kinect frames (skipped when
+# ../shared/datasets is absent).
+if(GRABCUT3D_BUILD_APPS)
+  foreach(mode generated osd)
+    add_test(NAME capture_${mode}
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_capture.sh $<TARGET_FILE:grabcut3d>
+        ${PROJECT_SOURCE_DIR}/../shared/datasets ${mode})
+    set_tests_properties(capture_${mode} PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+  endforeach()
+endif()

@@ -244,7 +244,8 @@ TEST(GrabCut3DCloud, OsdKinectFramesGiveTheirObjects) {
       const double iou = scoreBinary(valid_predicted, valid_truth).iou();
       good += iou >= 0.8;
       std::cout << name << " object " << label - 1 << ": IoU " << iou << ", "
-                << found.indices.size() << " points;";
+                << found.indices.size() << " points, box [" << box.rect.u_min << ", "
+                << box.rect.v_min << ", " << box.rect.u_max << ", " << box.rect.v_max << "];";
       for (const auto& [stage, seconds] : grabcut.getResult().timings)
         if (stage == "cloud_graph" || stage == "max_flow")
           std::cout << " " << stage << " " << seconds << " s";

@@ -199,5 +199,52 @@ if ls | grep -q '\.tmp-'; then
   failed=$((failed + 1))
 fi
 
+# --- capture ----------------------------------------------------------------------------------
+# check_capture NAME PHRASE [capture args]: exit status 2, the phrase in the message, and no
+# output folder written.
+check_capture() {
+  local name=$1 phrase=$2
+  shift 2
+  rm -rf capture_out
+  "$cli" capture "$@" --output capture_out > out.txt 2> err.txt
+  local got=$?
+  if [ "$got" -ne 2 ]; then
+    echo "FAIL $name: exit $got, expected 2: $(tail -n 2 err.txt)"
+    failed=$((failed + 1))
+  elif ! grep -qF -- "$phrase" err.txt; then
+    echo "FAIL $name: the message does not say '$phrase': $(tail -n 2 err.txt)"
+    failed=$((failed + 1))
+  elif [ -e capture_out ]; then
+    echo "FAIL $name: a failed run wrote capture_out"
+    failed=$((failed + 1))
+  else
+    passed=$((passed + 1))
+  fi
+}
+# A 4 x 3 organized frame, and the same 12 points as a list (height 1).
+pcd_file() {
+  local name=$1 width=$2 height=$3
+  printf '# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n' > "$name"
+  printf 'WIDTH %d\nHEIGHT %d\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 12\nDATA ascii\n' \
+    "$width" "$height" >> "$name"
+  for v in 0 1 2; do for u in 0 1 2 3; do echo "0.0$u 0.0$v 1"; done; done >> "$name"
+}
+pcd_file frame.pcd 4 3
+pcd_file list.pcd 12 1
+check_capture capture_missing_file "missing.pcd: No such file" --input missing.pcd --rect 0,0,3,2
+check_capture capture_not_organized "list.pcd: not an organized cloud (12 x 1 points)" \
+  --input list.pcd --rect 0,0,3,2
+check_capture capture_rect_outside "frame.pcd: the box [10.0, 10.0, 20.0, 20.0] does not fit the frame: rect lies wholly outside the 4 x 3 image" \
+  --input frame.pcd --rect 10,10,20,20
+check_capture capture_rect_malformed "--rect 1,2,3: expected four numbers" --input frame.pcd --rect 1,2,3
+mkdir -p empty_capture
+check_capture capture_empty_folder "empty_capture: no .pcd file in the folder" --input empty_capture \
+  --rect 0,0,3,2
+check_capture capture_frame_out_of_range "--frame 5: frame.pcd has 1 frame(s)" --input frame.pcd \
+  --rect 0,0,3,2 --frame 5
+echo 'ONI?' > capture.avi
+check_capture capture_unknown_format "capture.avi: unknown capture format '.avi'" \
+  --input capture.avi --rect 0,0,3,2
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -1,0 +1,236 @@
+// grabcut3d capture: the object in a box, extracted from the organized frames of a depth-camera
+// capture, frame by frame or followed through the recording.
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include <pcl/common/io.h>
+#include <boost/program_options.hpp>
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "frame_image.h"
+#include "grabcut3d/cloud_io.h"
+#include "grabcut3d/error.h"
+#include "grabcut3d/frame_camera.h"
+#include "grabcut3d/grabcut3d_mesh.h"
+#include "grabcut3d/io.h"
+#include "grabcut3d/label_transfer.h"
+#include "grabcut3d/mesh_conversion.h"
+#include "grabcut3d/organized_mesh.h"
+#include "grabcut3d/prompt_protocol.h"
+#include "grabcut3d/stopwatch.h"
+
+namespace grabcut3d::cli {
+
+namespace po = boost::program_options;
+namespace fs = std::filesystem;
+using Frame = pcl::PointCloud<pcl::PointXYZRGBA>;
+
+namespace {
+
+PixelRect parseRect(const std::string& text) {
+  std::vector<double> values;
+  std::stringstream stream(text);
+  std::string item;
+  while (std::getline(stream, item, ',')) {
+    std::size_t used = 0;
+    double value = 0.0;
+    try {
+      value = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != item.size() || !std::isfinite(value))
+      throw Error("--rect " + text + ": '" + item + "' is not a number; expected u0,v0,u1,v1");
+    values.push_back(value);
+  }
+  if (values.size() != 4)
+    throw Error("--rect " + text + ": expected four numbers u0,v0,u1,v1 (pixels), got " +
+                std::to_string(values.size()));
+  return {values[0], values[1], values[2], values[3]};
+}
+
+std::string rectText(const PixelRect& r) {
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(1) << "[" << r.u_min << ", " << r.v_min << ", " << r.u_max
+      << ", " << r.v_max << "]";
+  return out.str();
+}
+
+/// The box of `rect` in the frame's own pixels: wholly outside the image is an error, partly
+/// outside is clipped to it.
+BoxPrompt frameBox(const std::string& file, const Frame& frame, const PixelRect& rect) {
+  const PinholeCamera camera = kinectCamera(int(frame.width), int(frame.height));
+  try {
+    validateBoxPrompt({camera, rect, std::nullopt});
+  } catch (const Error& error) {
+    std::string message = error.what();
+    if (message.rfind("box 0: ", 0) == 0) message = message.substr(7);
+    throw Error(file + ": the box " + rectText(rect) + " does not fit the frame: " + message);
+  }
+  const PixelRect clipped{std::max(0.0, rect.u_min), std::max(0.0, rect.v_min),
+                          std::min(double(camera.width - 1), rect.u_max),
+                          std::min(double(camera.height - 1), rect.v_max)};
+  return pixelBox(camera, clipped);
+}
+
+/// The frames of CAPTURE: a folder of .pcd (sorted by name) or one .pcd file.
+std::vector<std::string> captureFrames(const std::string& input) {
+  if (fs::is_directory(input)) return listPCDFiles(input);
+  requireReadableFile(input);
+  std::string extension = fs::path(input).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(), ::tolower);
+  if (extension != ".pcd")
+    throw Error(input + ": unknown capture format '" + extension +
+                "'; expected organized .pcd frames (a file or a folder of them)");
+  return {input};
+}
+
+struct FrameResult {
+  nlohmann::json report;
+  std::vector<Eigen::Vector3d> object_points;
+};
+
+FrameResult processFrame(std::size_t index, const std::string& file, const Frame::Ptr& frame,
+                         const BoxPrompt& box, const Parameters& parameters, bool lost_is_error,
+                         const std::string& folder) {
+  Stopwatch watch;
+  auto mesh = std::make_shared<pcl::PolygonMesh>();
+  try {
+    *mesh = organizedPolygonMesh(*frame);
+  } catch (const Error& error) {
+    throw Error(file + ": " + error.what());
+  }
+  GrabCut3DMesh grabcut;
+  grabcut.setInputMesh(mesh);
+  grabcut.setBoxes({box});
+  grabcut.setParameters(parameters);
+  pcl::PointIndices object_faces;
+  grabcut.segment(object_faces);
+  const SegmentationResult& result = grabcut.getResult();
+  if (result.initial_foreground == 0 && lost_is_error)
+    throw Error(file + ": no surface of the frame lies inside the box " + rectText(box.rect));
+  const std::vector<std::uint8_t> object =
+      vertexMaskFromFaces(meshArraysFromPolygonMesh(*mesh), result.labels);
+  pcl::Indices object_indices;
+  FrameResult out;
+  std::int64_t valid_points = 0;
+  for (std::size_t i = 0; i < object.size(); ++i) {
+    valid_points += std::isfinite((*frame)[i].z);
+    if (!object[i]) continue;
+    object_indices.push_back(pcl::index_t(i));
+    out.object_points.push_back((*frame)[i].getVector3fMap().cast<double>());
+  }
+  const double seconds = watch.lap();
+
+  const std::string stem = folder + "/frame_" + std::to_string(index);
+  saveMeshPLY(stem + ".object.ply", extractFaces(*mesh, result.labels));
+  Frame object_cloud;
+  pcl::copyPointCloud(*frame, object_indices, object_cloud);
+  savePCD(stem + ".object.pcd", object_cloud);
+  writeLabels(stem + ".labels.txt", object);
+  writeFrameImage(stem + ".png", *frame, object, box.rect);
+
+  out.report = {{"frame", index},
+                {"file", file},
+                {"width", frame->width},
+                {"height", frame->height},
+                {"rect", {box.rect.u_min, box.rect.v_min, box.rect.u_max, box.rect.v_max}},
+                {"points", valid_points},
+                {"faces", mesh->polygons.size()},
+                {"faces_in_box", result.initial_foreground},
+                {"object_faces", result.object_nodes},
+                {"object_points", object_indices.size()},
+                {"iterations", result.iterations},
+                {"lost", object_indices.empty()},
+                {"seconds", seconds}};
+  return out;
+}
+
+}  // namespace
+
+int runCapture(const std::vector<std::string>& arguments) {
+  std::string input, rect_text, folder;
+  int frame_number = 0;
+  bool all = false;
+  Parameters parameters;
+  po::options_description options(
+      "usage: grabcut3d capture --input CAPTURE --rect u0,v0,u1,v1 [--frame N | --all] "
+      "--output DIR\n\n"
+      "Extracts the object in the box from the organized frames of a depth-camera capture.\n"
+      "CAPTURE: an organized .pcd frame, or a folder of them (frames in name order, numbered\n"
+      "from 0). The box is in the first processed frame's own pixels (u right, v down); the\n"
+      "camera is the Kinect-class default (fx = fy = 525 at 640 x 480). For each frame N:\n"
+      "DIR/frame_N.object.ply (the object's faces), DIR/frame_N.object.pcd (its points),\n"
+      "DIR/frame_N.labels.txt (one 0/1 line per pixel, row-major, 1 = object) and\n"
+      "DIR/frame_N.png (the colour image, object in orange, box in cyan); DIR/report.json.\n"
+      "--all follows the object: each frame's box is the previous object's projection enlarged\n"
+      "by 15% per side.\n\noptions");
+  options.add_options()("help,h", "show this help")(
+      "input", po::value(&input)->required(), "capture: an organized .pcd or a folder of them")(
+      "rect", po::value(&rect_text)->required(), "the box u0,v0,u1,v1 in pixels")(
+      "frame", po::value(&frame_number), "the frame to process (default 0)")(
+      "all", po::bool_switch(&all), "every frame, following the object")(
+      "output", po::value(&folder)->required(), "output folder (created if missing)")(
+      "gamma", po::value(&parameters.gamma)->default_value(parameters.gamma), "smoothness weight")(
+      "sigma-v", po::value(&parameters.sigma_v)->default_value(parameters.sigma_v),
+      "smoothness scale")("sigma-u",
+                          po::value(&parameters.sigma_u)->default_value(parameters.sigma_u),
+                          "data term scale");
+  if (!parseArguments(options, arguments)) return 0;
+  validateParameters(parameters);
+  const bool frame_given = std::find_if(arguments.begin(), arguments.end(), [](const auto& a) {
+                             return a == "--frame" || a.rfind("--frame=", 0) == 0;
+                           }) != arguments.end();
+  if (all && frame_given) throw Error("--frame and --all exclude each other");
+  PixelRect rect = parseRect(rect_text);
+
+  // Everything about the first frame is read and checked before anything is written.
+  const std::vector<std::string> files = captureFrames(input);
+  if (frame_number < 0 || std::size_t(frame_number) >= files.size())
+    throw Error("--frame " + std::to_string(frame_number) + ": " + input + " has " +
+                std::to_string(files.size()) + " frame(s), numbered from 0");
+  std::vector<std::size_t> frames;
+  if (all) {
+    for (std::size_t k = 0; k < files.size(); ++k) frames.push_back(k);
+  } else {
+    frames.push_back(std::size_t(frame_number));
+  }
+  auto first = std::make_shared<Frame>(loadOrganizedPCD(files[frames.front()]));
+  BoxPrompt box = frameBox(files[frames.front()], *first, rect);
+  std::error_code error;
+  fs::create_directories(folder, error);
+  if (!fs::is_directory(folder)) throw Error(folder + ": cannot create the output folder");
+
+  nlohmann::json report = {{"input", input},
+                           {"rect", {rect.u_min, rect.v_min, rect.u_max, rect.v_max}},
+                           {"follow", all},
+                           {"frames", nlohmann::json::array()}};
+  std::cout << std::fixed << std::setprecision(3);
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    const std::size_t index = frames[k];
+    const std::string& file = files[index];
+    Frame::Ptr frame = k == 0 ? first : std::make_shared<Frame>(loadOrganizedPCD(file));
+    if (k > 0) box = frameBox(file, *frame, box.rect);
+    FrameResult result = processFrame(index, file, frame, box, parameters, k == 0, folder);
+    std::cout << "frame " << index << " (" << file << "): object "
+              << result.report["object_points"].get<std::int64_t>() << " points, "
+              << result.report["seconds"].get<double>() << " s, box " << rectText(box.rect)
+              << (result.object_points.empty() ? " (object lost: the box stays)" : "") << "\n";
+    report["frames"].push_back(result.report);
+    writeTextFileAtomically(folder + "/report.json", report.dump(2) + "\n");
+    // Following: the next box is this object's projection, enlarged by 15% per side.
+    if (!result.object_points.empty())
+      box.rect = boxAroundPoints(box.camera, result.object_points, 0.15).rect;
+  }
+  std::cout << "outputs written to " << folder << "\n";
+  return 0;
+}
+
+}  // namespace grabcut3d::cli

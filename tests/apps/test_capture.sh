@@ -1,0 +1,86 @@
+#!/usr/bin/env bash
+# test_capture.sh CLI SHARED_DATASETS MODE: `grabcut3d capture` as a user runs it.
+#   generated: a rendered capture of a generated scene (always runs): every frame's outputs,
+#              the IoU against the per-pixel truth, the box following the object, --frame and
+#              a single-file input.
+#   osd:       real Kinect frames (OSD test0 and PCL's grabber sequence); exit 77 (ctest:
+#              skipped) when SHARED_DATASETS is absent.
+set -uo pipefail
+cli=$1 shared=$2 mode=$3
+work=$(mktemp -d /tmp/grabcut3d_capture_XXXXXX)
+trap 'rm -rf "$work"' EXIT
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+run() { "$@" > "$work/out.txt" 2> "$work/err.txt" || fail "'$*' exited $?: $(tail -n 3 "$work/err.txt")"; }
+
+# frame_outputs DIR N PIXELS: the five outputs of frame N are there and well-formed.
+frame_outputs() {
+  local dir=$1 n=$2 pixels=$3
+  for suffix in object.ply object.pcd labels.txt png; do
+    [ -s "$dir/frame_$n.$suffix" ] || fail "$dir/frame_$n.$suffix is missing or empty"
+  done
+  [ "$(wc -l < "$dir/frame_$n.labels.txt")" -eq "$pixels" ] || fail "frame $n: not one label per pixel"
+  [ "$(head -c 8 "$dir/frame_$n.png" | od -An -tx1 | tr -d ' \n')" = 89504e470d0a1a0a ] ||
+    fail "frame $n: the PNG is not a PNG"
+  head -c 3 "$dir/frame_$n.object.ply" | grep -q ply || fail "frame $n: the PLY is not a PLY"
+  grep -q '^DATA binary' "$dir/frame_$n.object.pcd" || fail "frame $n: the PCD is not a binary PCD"
+}
+# iou LABELS TRUTH K: IoU of the 0/1 labels against truth == K, line by line.
+iou() {
+  paste -d' ' "$1" "$2" | awk -v k="$3" '{ p = $1 == 1; t = $2 == k; i += p && t; u += p || t }
+    END { printf "%.4f\n", u ? i / u : 1 }'
+}
+
+case $mode in
+generated)
+  run "$cli" generate --out "$work/scene" --faces 40000 --objects 3 --seed 2 --frames 5 --orbit 8
+  frames=$work/scene/frames
+  rect=$(cat "$frames/rect.txt")
+  run "$cli" capture --input "$frames" --rect "$rect" --all --output "$work/all"
+  grep -q "frame 4 (" "$work/out.txt" || fail "--all did not report frame 4: $(cat "$work/out.txt")"
+  for n in 0 1 2 3 4; do
+    frame_outputs "$work/all" $n 307200
+    value=$(iou "$work/all/frame_$n.labels.txt" "$frames/frame_00$n.truth.txt" 1)
+    echo "frame $n: IoU $value"
+    awk -v x="$value" 'BEGIN { exit !(x >= 0.9) }' || fail "frame $n: IoU $value < 0.9"
+  done
+  [ "$(grep -c '"object_points"' "$work/all/report.json")" -eq 5 ] || fail "report.json: not 5 frames"
+  grep -q '"seconds"' "$work/all/report.json" || fail "report.json has no seconds"
+  # The box follows: frame 4's box is not frame 0's.
+  first=$(tr -d ' \n' < "$work/all/report.json" | grep -o '"rect":\[[^]]*\]' | sed -n 2p)
+  last=$(tr -d ' \n' < "$work/all/report.json" | grep -o '"rect":\[[^]]*\]' | sed -n 6p)
+  [ -n "$first" ] && [ "$first" != "$last" ] || fail "the box did not move: $first / $last"
+  # One frame of the folder, and a single file (its frame is 0).
+  run "$cli" capture --input "$frames" --rect "$rect" --frame 2 --output "$work/one"
+  frame_outputs "$work/one" 2 307200
+  [ ! -e "$work/one/frame_0.png" ] || fail "--frame 2 wrote frame 0"
+  run "$cli" capture --input "$frames/frame_003.pcd" --rect "$rect" --output "$work/file"
+  frame_outputs "$work/file" 0 307200
+  cmp -s "$work/file/frame_0.labels.txt" "$work/one/frame_2.labels.txt" &&
+    fail "frame 3 and frame 2 gave the same labels"
+  "$cli" capture --help | grep -q -- "--all" || fail "capture --help does not describe --all"
+  ;;
+osd)
+  [ -f "$shared/osd/test0.pcd" ] || { echo "SKIP: $shared/osd/test0.pcd is absent"; exit 77; }
+  # test0's object 1 (the evaluation's box: its pixels' bounding rectangle + 15% per side).
+  run "$cli" capture --input "$shared/osd/test0.pcd" --rect 272,189,444,393 --output "$work/osd"
+  frame_outputs "$work/osd" 0 307200
+  points=$(grep -c '^1$' "$work/osd/frame_0.labels.txt")
+  echo "OSD test0 object 1: $points object points"
+  [ "$points" -ge 12000 ] && [ "$points" -le 22000 ] || fail "OSD test0: $points object points"
+  sequence=$shared/pcl/grabber_sequences
+  if [ -d "$sequence" ]; then
+    # The box on the floor beside the laptop, followed through three real frames.
+    run "$cli" capture --input "$sequence" --rect 360,170,515,325 --all --output "$work/seq"
+    cat "$work/out.txt"
+    for n in 0 1 2; do frame_outputs "$work/seq" $n 307200; done
+    grep -q '"lost": true' "$work/seq/report.json" && fail "the object was lost in the sequence"
+  fi
+  ;;
+*)
+  echo "unknown mode $mode"
+  exit 2
+  ;;
+esac
+[ "$failures" -eq 0 ] && echo "capture ($mode): all checks passed"
+[ "$failures" -eq 0 ]
