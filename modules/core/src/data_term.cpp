@@ -24,8 +24,15 @@ DataTerm computeDataTerm(const SurfaceGraph& graph, const EdgeWeights& weights,
   term.background_cost.assign(n, 0.0);
   term.toward_background.assign(n, -1);
 
+  // Sized up front: growing them by doubling would touch twice the memory.
+  std::int64_t num_foreground = 0;
+  for (std::int32_t i = 0; i < n; ++i) num_foreground += foreground[i] ? 1 : 0;
+  term.settle_order.reserve(static_cast<std::size_t>(num_foreground));
   using Entry = std::pair<double, std::int32_t>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+  std::vector<Entry> heap;
+  heap.reserve(static_cast<std::size_t>(num_foreground));
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue(std::greater<Entry>(),
+                                                                            std::move(heap));
   for (std::int32_t i = 0; i < n; ++i) {
     if (!foreground[i]) continue;
     double start = kInfinity;

@@ -31,7 +31,9 @@ EdgeWeights computeEdgeWeights(const SurfaceGraph& graph, const Parameters& para
                 " entries for " + std::to_string(n) + " nodes");
   }
   EdgeWeights weights;
-  std::vector<double> angular(graph.neighbors.size());
+  // d_theta goes into `distance` and is turned into D in place: no array of its own to touch.
+  weights.distance.resize(graph.neighbors.size());
+  std::vector<double>& angular = weights.distance;
   double geodesic_sum = 0.0, angular_sum = 0.0;
   for (std::int32_t i = 0; i < n; ++i) {
     for (std::int64_t k = graph.offsets[i]; k < graph.offsets[i + 1]; ++k) {
@@ -54,7 +56,6 @@ EdgeWeights computeEdgeWeights(const SurfaceGraph& graph, const Parameters& para
       weights.mean_geodesic > 0.0 ? parameters.alpha / weights.mean_geodesic : 0.0;
   const double angular_scale =
       weights.mean_angular > 0.0 ? (1.0 - parameters.alpha) / weights.mean_angular : 0.0;
-  weights.distance.resize(graph.neighbors.size());
   weights.smoothness.resize(graph.neighbors.size());
   for (std::size_t k = 0; k < graph.neighbors.size(); ++k) {
     weights.distance[k] = geodesic_scale * graph.geodesic[k] + angular_scale * angular[k];

@@ -231,7 +231,9 @@ SurfaceGraph buildFaceGraph(const MeshArrays& mesh, const std::vector<std::int32
   // writes them. Cheaper than a link list sorted afterwards, mostly in memory first touched.
   std::vector<std::int64_t>& offsets = graph.offsets;
   offsets.assign(static_cast<std::size_t>(num_faces) + 1, 0);
-  std::size_t num_manifold = 0;
+  // Manifold edges, with whether their two faces walk them the same way (a winding
+  // disagreement), as a CSR of their own for the orientation walk below, filled alike.
+  std::vector<std::int64_t> m_offsets(static_cast<std::size_t>(num_faces) + 1, 0);
   for_each_edge([&](std::int32_t, SideIterator group, SideIterator group_end) {
     const std::ptrdiff_t size = group_end - group;
     if (size == 1) ++stats.boundary_edges;
@@ -242,21 +244,24 @@ SurfaceGraph buildFaceGraph(const MeshArrays& mesh, const std::vector<std::int32
         if (x->face == y->face) continue;
         ++offsets[x->face + 1];
         ++offsets[y->face + 1];
-        num_manifold += size == 2;
+        if (size == 2) {
+          ++m_offsets[x->face + 1];
+          ++m_offsets[y->face + 1];
+        }
       }
     }
   });
-  for (std::int32_t f = 0; f < num_faces; ++f) offsets[f + 1] += offsets[f];
+  for (std::int32_t f = 0; f < num_faces; ++f) {
+    offsets[f + 1] += offsets[f];
+    m_offsets[f + 1] += m_offsets[f];
+  }
   graph.neighbors.resize(static_cast<std::size_t>(offsets.back()));
   graph.geodesic.resize(static_cast<std::size_t>(offsets.back()));
-  // Whether two faces walk their shared manifold edge the same way (a winding disagreement).
-  std::vector<std::int32_t> manifold_a, manifold_b;
-  std::vector<std::uint8_t> manifold_same_direction;
-  manifold_a.reserve(num_manifold);
-  manifold_b.reserve(num_manifold);
-  manifold_same_direction.reserve(num_manifold);
+  std::vector<std::pair<std::int32_t, std::uint8_t>> m_links(
+      static_cast<std::size_t>(m_offsets.back()));
   {
     std::vector<std::int64_t> fill(offsets.begin(), offsets.end() - 1);
+    std::vector<std::int64_t> m_fill(m_offsets.begin(), m_offsets.end() - 1);
     for_each_edge([&](std::int32_t v, SideIterator group, SideIterator group_end) {
       // In double before the sum: two floats near FLT_MAX add up to infinity (found by fuzzing).
       const Eigen::Vector3d midpoint =
@@ -272,9 +277,9 @@ SurfaceGraph buildFaceGraph(const MeshArrays& mesh, const std::vector<std::int32
           graph.neighbors[fill[y->face]] = x->face;
           graph.geodesic[fill[y->face]++] = length;
           if (group_end - group == 2) {
-            manifold_a.push_back(x->face);
-            manifold_b.push_back(y->face);
-            manifold_same_direction.push_back(x->forward == y->forward);
+            const std::uint8_t same_direction = x->forward == y->forward;
+            m_links[m_fill[x->face]++] = {y->face, same_direction};
+            m_links[m_fill[y->face]++] = {x->face, same_direction};
           }
         }
       }
@@ -283,22 +288,7 @@ SurfaceGraph buildFaceGraph(const MeshArrays& mesh, const std::vector<std::int32
   sortAndMergeLinks(graph);
 
   // Orientation: propagate a flip bit across manifold edges (flip differs where the windings
-  // agree), one breadth-first walk per component over a CSR of the manifold edges.
-  std::vector<std::int64_t> m_offsets(static_cast<std::size_t>(num_faces) + 1, 0);
-  for (std::size_t e = 0; e < manifold_a.size(); ++e) {
-    ++m_offsets[manifold_a[e] + 1];
-    ++m_offsets[manifold_b[e] + 1];
-  }
-  for (std::int32_t f = 0; f < num_faces; ++f) m_offsets[f + 1] += m_offsets[f];
-  std::vector<std::pair<std::int32_t, std::uint8_t>> m_links(
-      static_cast<std::size_t>(m_offsets.back()));
-  {
-    std::vector<std::int64_t> fill(m_offsets.begin(), m_offsets.end() - 1);
-    for (std::size_t e = 0; e < manifold_a.size(); ++e) {
-      m_links[fill[manifold_a[e]]++] = {manifold_b[e], manifold_same_direction[e]};
-      m_links[fill[manifold_b[e]]++] = {manifold_a[e], manifold_same_direction[e]};
-    }
-  }
+  // agree), one breadth-first walk per component over the CSR of the manifold edges.
   std::vector<std::int8_t> flip(num_faces, -1);
   std::vector<std::int32_t> queue;
   std::vector<std::int32_t> component_faces;
@@ -330,10 +320,15 @@ SurfaceGraph buildFaceGraph(const MeshArrays& mesh, const std::vector<std::int32
     }
   }
 
-  for (std::size_t e = 0; e < manifold_a.size(); ++e) {
-    if ((flip[manifold_a[e]] ^ flip[manifold_b[e]]) != manifold_same_direction[e])
-      ++stats.orientation_conflicts;
+  // Each manifold edge is listed from both of its faces: count both, halve.
+  std::int64_t conflict_ends = 0;
+  for (std::int32_t f = 0; f < num_faces; ++f) {
+    for (std::int64_t k = m_offsets[f]; k < m_offsets[f + 1]; ++k) {
+      const auto [g, same_direction] = m_links[k];
+      conflict_ends += (flip[f] ^ flip[g]) != same_direction;
+    }
   }
+  stats.orientation_conflicts = conflict_ends / 2;
 
   // Components of the whole face graph (non-manifold links included).
   std::vector<std::uint8_t> seen(num_faces, 0);
