@@ -7,6 +7,7 @@ add_executable(grabcut3d_bench
   baseline.cpp
   flow_compare.cpp
   measure.cpp
+  ply_load.cpp
   report.cpp)
 find_package(PCL 1.13 REQUIRED COMPONENTS common io segmentation)
 find_package(VTK 9.1 REQUIRED COMPONENTS

@@ -34,6 +34,7 @@
 #include "grabcut3d/mesh_view.h"
 #include "grabcut3d/synthetic_scene.h"
 #include "measure.h"
+#include "ply_load.h"
 #include "report.h"
 
 namespace po = boost::program_options;
@@ -207,7 +208,7 @@ std::int64_t countDifferences(const std::vector<std::int32_t>& a,
 
 int main(int argc, char** argv) try {
   std::string sizes_text = "10k,100k,362k,1M,3M,10M", out = "bench_out", input = "vtk";
-  std::string plot_from;
+  std::string plot_from, ply_load;
   int repeat = 3, big_repeat = 1, seed = 1;
   std::int64_t small_box_faces = 20000;
   double big_from = 3e6;
@@ -240,7 +241,10 @@ int main(int argc, char** argv) try {
       "no-touch", po::bool_switch(&no_touch),
       "do not touch the mesh's pages in each child before the timer (then every run also pays "
       "the first access of a forked process to each inherited page)")(
-      "plot-from", po::value(&plot_from), "only draw the plot of an existing bench.json");
+      "plot-from", po::value(&plot_from), "only draw the plot of an existing bench.json")(
+      "ply-load", po::value(&ply_load),
+      "only compare pcl::PLYReader with the direct binary PLY reader on files of these sizes "
+      "(e.g. 1M,10M), written to --out and removed afterwards");
   po::variables_map values;
   po::store(po::parse_command_line(argc, argv, options), values);
   if (values.count("help")) {
@@ -260,6 +264,12 @@ int main(int argc, char** argv) try {
     const bool ok = writePlot(report, out + "/bench.png", message);
     std::cerr << message << "\n";
     return ok ? 0 : 1;
+  }
+
+  if (!ply_load.empty()) {
+    std::vector<std::pair<std::string, std::int64_t>> load_sizes;
+    for (const Size& size : parseSizes(ply_load)) load_sizes.emplace_back(size.label, size.faces);
+    return benchPlyLoad(load_sizes, repeat, static_cast<std::uint32_t>(seed), out) ? 0 : 1;
   }
 
   const std::vector<Size> sizes = parseSizes(quick ? "10k,100k,362k" : sizes_text);

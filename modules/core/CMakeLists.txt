@@ -14,6 +14,7 @@ grabcut3d_add_module(core
     src/mesh_io.cpp
     src/mesh_view.cpp
     src/parameters.cpp
+    src/ply_reader.cpp
     src/prompt_io.cpp
     src/segmentation.cpp
     src/surface_graph.cpp

@@ -8,5 +8,6 @@ grabcut3d_add_test(test_core
     test_io.cpp
     test_max_flow.cpp
     test_mesh_graph.cpp
+    test_ply_reader.cpp
     test_segmentation.cpp
   LIBS grabcut3d::core grabcut3d::synthetic grabcut3d::evaluation ${VTK_LIBRARIES})

@@ -23,6 +23,7 @@
 #include <vtkXMLPolyDataReader.h>
 
 #include "grabcut3d/error.h"
+#include "grabcut3d/ply_reader.h"
 
 namespace grabcut3d {
 
@@ -189,8 +190,16 @@ pcl::PolygonMesh loadMesh(const std::string& path) {
   pcl::PolygonMesh mesh;
   if (extension == ".ply") {
     checkPlyHeaderAgainstSize(path);
-    pcl::PLYReader reader;
-    if (reader.read(path, mesh) < 0) throw Error(path + ": not a readable PLY mesh");
+    // Binary x, y, z files (ours, and most scans without colour) through the direct reader:
+    // the same mesh, 1.4x faster at 1M faces (grabcut3d_bench --ply-load); anything with
+    // more vertex properties (colours, normals) keeps PCL's reader, which carries them over.
+    const PlyFormat format = readPlyFormat(path);
+    if (format.binary && format.xyz_only) {
+      mesh = readBinaryPly(path);
+    } else {
+      pcl::PLYReader reader;
+      if (reader.read(path, mesh) < 0) throw Error(path + ": not a readable PLY mesh");
+    }
   } else {
     vtkSmartPointer<vtkPolyData> polydata;
     if (extension == ".obj") polydata = readWithVtk<vtkOBJReader>(path);

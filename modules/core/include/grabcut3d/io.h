@@ -25,7 +25,8 @@ void requireWritableFilePath(const std::string& path);
 /// directory", "cannot be read").
 void requireReadableFile(const std::string& path);
 
-/// Reads a mesh by its extension: .ply (ascii or binary; PCL's PLY reader), .obj, .stl,
+/// Reads a mesh by its extension: .ply (ascii or binary; binary files whose vertices hold only
+/// x, y, z through readBinaryPly, the others through PCL's PLY reader), .obj, .stl,
 /// .vtk (legacy polydata) and .vtp (VTK's readers). Throws Error naming the file and the
 /// problem (unknown extension, unreadable, not a mesh, no faces).
 pcl::PolygonMesh loadMesh(const std::string& path);

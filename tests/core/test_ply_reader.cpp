@@ -1,0 +1,181 @@
+// The direct binary PLY reader: the very mesh pcl::PLYReader gives for x, y, z files, both byte
+// orders, other properties and elements read past, and clear errors for broken files.
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <fstream>
+
+#include <pcl/io/ply_io.h>
+
+#include "grabcut3d/error.h"
+#include "grabcut3d/io.h"
+#include "grabcut3d/mesh_conversion.h"
+#include "grabcut3d/ply_reader.h"
+#include "grabcut3d/synthetic_scene.h"
+
+namespace grabcut3d {
+namespace {
+
+std::string temporaryPath(const std::string& name) {
+  return ::testing::TempDir() + "/grabcut3d_ply_reader_" + name;
+}
+
+pcl::PolygonMesh readWithPcl(const std::string& path) {
+  pcl::PolygonMesh mesh;
+  pcl::PLYReader reader;
+  EXPECT_GE(reader.read(path, mesh), 0);
+  return mesh;
+}
+
+void expectSameMesh(const pcl::PolygonMesh& a, const pcl::PolygonMesh& b) {
+  ASSERT_EQ(a.cloud.fields.size(), b.cloud.fields.size());
+  for (std::size_t k = 0; k < a.cloud.fields.size(); ++k) {
+    EXPECT_EQ(a.cloud.fields[k].name, b.cloud.fields[k].name);
+    EXPECT_EQ(a.cloud.fields[k].offset, b.cloud.fields[k].offset);
+    EXPECT_EQ(a.cloud.fields[k].datatype, b.cloud.fields[k].datatype);
+    EXPECT_EQ(a.cloud.fields[k].count, b.cloud.fields[k].count);
+  }
+  EXPECT_EQ(a.cloud.width, b.cloud.width);
+  EXPECT_EQ(a.cloud.height, b.cloud.height);
+  EXPECT_EQ(a.cloud.point_step, b.cloud.point_step);
+  EXPECT_EQ(a.cloud.row_step, b.cloud.row_step);
+  EXPECT_EQ(a.cloud.is_bigendian, b.cloud.is_bigendian);
+  EXPECT_EQ(a.cloud.data, b.cloud.data);
+  ASSERT_EQ(a.polygons.size(), b.polygons.size());
+  for (std::size_t f = 0; f < a.polygons.size(); ++f)
+    ASSERT_EQ(a.polygons[f].vertices, b.polygons[f].vertices) << "face " << f;
+}
+
+// A PLY written byte by byte: `vertex_type` float or double, optional extra properties and
+// element, either byte order.
+void writePly(const std::string& path, const std::string& vertex_type, bool big_endian, bool extras,
+              std::size_t truncate_by = 0) {
+  const float points[4][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0.5f}};
+  const int faces[3][5] = {{3, 0, 1, 2}, {3, 1, 3, 2}, {4, 0, 1, 3, 2}};
+  std::string header = "ply\nformat binary_" + std::string(big_endian ? "big" : "little") +
+                       "_endian 1.0\ncomment test\nelement vertex 4\n";
+  for (const char* axis : {"x", "y", "z"}) header += "property " + vertex_type + " " + axis + "\n";
+  if (extras) header += "property uchar red\nproperty list uchar float texture\n";
+  header += "element face 3\n";
+  if (extras) header += "property short material\n";
+  header += "property list uchar int vertex_indices\n";
+  if (extras) header += "element edge 1\nproperty int vertex1\nproperty int vertex2\n";
+  header += "end_header\n";
+  std::string body;
+  auto put = [&](const void* value, std::size_t size) {
+    std::string bytes(static_cast<const char*>(value), size);
+    if (big_endian) std::reverse(bytes.begin(), bytes.end());
+    body += bytes;
+  };
+  for (const auto& point : points) {
+    for (float coordinate : point) {
+      if (vertex_type == "double") {
+        const double value = coordinate;
+        put(&value, sizeof value);
+      } else {
+        put(&coordinate, sizeof coordinate);
+      }
+    }
+    if (extras) {
+      const unsigned char red = 200, texture_count = 2;
+      const float texture[2] = {0.5f, 0.25f};
+      put(&red, 1);
+      put(&texture_count, 1);
+      put(&texture[0], 4);
+      put(&texture[1], 4);
+    }
+  }
+  for (const auto& face : faces) {
+    if (extras) {
+      const std::int16_t material = 7;
+      put(&material, 2);
+    }
+    const unsigned char count = static_cast<unsigned char>(face[0]);
+    put(&count, 1);
+    for (int k = 1; k <= face[0]; ++k) put(&face[k], 4);
+  }
+  if (extras) {
+    const int edge[2] = {0, 1};
+    put(&edge[0], 4);
+    put(&edge[1], 4);
+  }
+  body.resize(body.size() - truncate_by);
+  std::ofstream(path, std::ios::binary) << header << body;
+}
+
+TEST(PlyReader, GivesPclsMeshForAGeneratedScene) {
+  const SyntheticScene scene = generateSyntheticScene(SyntheticSceneSpec{20000, 3, 0.0, true, 4});
+  const std::string path = temporaryPath("scene.ply");
+  saveMeshPLY(path, polygonMeshFromArrays(scene.mesh));
+  const PlyFormat format = readPlyFormat(path);
+  EXPECT_TRUE(format.binary);
+  EXPECT_TRUE(format.xyz_only);
+  expectSameMesh(readBinaryPly(path), readWithPcl(path));
+  expectSameMesh(loadMesh(path), readWithPcl(path));
+}
+
+TEST(PlyReader, BothByteOrdersFloatAndDouble) {
+  for (const char* type : {"float", "double"}) {
+    for (bool big_endian : {false, true}) {
+      const std::string path = temporaryPath(std::string(type) + (big_endian ? "_be" : "_le"));
+      writePly(path + ".ply", type, big_endian, false);
+      expectSameMesh(readBinaryPly(path + ".ply"), readWithPcl(path + ".ply"));
+    }
+  }
+}
+
+TEST(PlyReader, OtherPropertiesAndElementsAreSkipped) {
+  const std::string path = temporaryPath("extras.ply");
+  writePly(path, "float", true, true);
+  const PlyFormat format = readPlyFormat(path);
+  EXPECT_FALSE(format.xyz_only);
+  EXPECT_EQ(format.vertex_properties.size(), 5u);
+  const pcl::PolygonMesh mesh = readBinaryPly(path);
+  writePly(path + ".plain.ply", "float", true, false);
+  expectSameMesh(mesh, readBinaryPly(path + ".plain.ply"));
+  EXPECT_EQ(mesh.polygons.back().vertices, (pcl::Indices{0, 1, 3, 2}));
+}
+
+TEST(PlyReader, BrokenFilesAreNamed) {
+  auto message = [](const std::string& path) {
+    try {
+      readBinaryPly(path);
+    } catch (const Error& error) {
+      return std::string(error.what());
+    }
+    return std::string("no error");
+  };
+  const std::string truncated = temporaryPath("truncated.ply");
+  writePly(truncated, "float", false, false, 3);
+  EXPECT_NE(message(truncated).find(truncated + ": truncated PLY: the face element ends after 2 "
+                                                "of its 3 items"),
+            std::string::npos)
+      << message(truncated);
+  writePly(truncated, "float", false, false, 40);
+  EXPECT_NE(message(truncated).find("the face element"), std::string::npos);
+  writePly(truncated, "float", false, false, 60);
+  EXPECT_NE(message(truncated).find("the vertex element"), std::string::npos);
+
+  const std::string negative = temporaryPath("negative.ply");
+  {
+    std::string text =
+        "ply\nformat binary_little_endian 1.0\nelement vertex 0\nproperty float x\n"
+        "property float y\nproperty float z\nelement face 1\n"
+        "property list int int vertex_indices\nend_header\n";
+    const std::int32_t count = -1;
+    text.append(reinterpret_cast<const char*>(&count), 4);
+    std::ofstream(negative, std::ios::binary) << text;
+  }
+  EXPECT_NE(message(negative).find("list 'vertex_indices' has the count -1"), std::string::npos)
+      << message(negative);
+
+  const std::string ascii = temporaryPath("ascii.ply");
+  std::ofstream(ascii) << "ply\nformat ascii 1.0\nelement vertex 0\nend_header\n";
+  EXPECT_NE(message(ascii).find("needs a binary file"), std::string::npos);
+  std::ofstream(ascii) << "ply\nformat binary_little_endian 1.0\nelement vertex 0\n";
+  EXPECT_NE(message(ascii).find("no end_header"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace grabcut3d
