@@ -13,6 +13,9 @@ packages=(
   # display they run under xvfb-run, whose GLX is Mesa's software OpenGL (llvmpipe); Xlib to
   # check for a display first.
   xvfb xauth libgl1-mesa-dri libglx-mesa0 libx11-dev
+  # `grabcut3d capture` reads .oni recordings and devices through PCL's OpenNI2Grabber: the
+  # OpenNI2 headers, and the runtime with its OniFile driver (recordings) and PS1080 driver.
+  libopenni2-dev libopenni2-0
 )
 
 missing=()

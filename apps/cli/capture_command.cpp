@@ -7,6 +7,7 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include <pcl/common/io.h>
@@ -22,6 +23,7 @@
 #include "grabcut3d/io.h"
 #include "grabcut3d/label_transfer.h"
 #include "grabcut3d/mesh_conversion.h"
+#include "grabcut3d/oni_recording.h"
 #include "grabcut3d/organized_mesh.h"
 #include "grabcut3d/prompt_protocol.h"
 #include "grabcut3d/stopwatch.h"
@@ -80,6 +82,16 @@ BoxPrompt frameBox(const std::string& file, const Frame& frame, const PixelRect&
   return pixelBox(camera, clipped);
 }
 
+/// The OpenNI2 source of CAPTURE: an .oni recording (its path) or "openni2:[URI]" (a live
+/// device: the first one, or the one of URI); none for PCD captures.
+std::optional<std::string> openNI2Source(const std::string& input) {
+  if (input.rfind("openni2:", 0) == 0) return input.substr(8);
+  std::string extension = fs::path(input).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(), ::tolower);
+  if (extension == ".oni") return input;
+  return std::nullopt;
+}
+
 /// The frames of CAPTURE: a folder of .pcd (sorted by name) or one .pcd file.
 std::vector<std::string> captureFrames(const std::string& input) {
   if (fs::is_directory(input)) return listPCDFiles(input);
@@ -87,8 +99,10 @@ std::vector<std::string> captureFrames(const std::string& input) {
   std::string extension = fs::path(input).extension().string();
   std::transform(extension.begin(), extension.end(), extension.begin(), ::tolower);
   if (extension != ".pcd")
-    throw Error(input + ": unknown capture format '" + extension +
-                "'; expected organized .pcd frames (a file or a folder of them)");
+    throw Error(
+        input + ": unknown capture format '" + extension +
+        "'; expected an .oni recording, openni2:[URI], or organized .pcd frames (a file or a "
+        "folder of them)");
   return {input};
 }
 
@@ -164,8 +178,10 @@ int runCapture(const std::vector<std::string>& arguments) {
       "usage: grabcut3d capture --input CAPTURE --rect u0,v0,u1,v1 [--frame N | --all] "
       "--output DIR\n\n"
       "Extracts the object in the box from the organized frames of a depth-camera capture.\n"
-      "CAPTURE: an organized .pcd frame, or a folder of them (frames in name order, numbered\n"
-      "from 0). The box is in the first processed frame's own pixels (u right, v down); the\n"
+      "CAPTURE: an OpenNI2 recording (.oni, read through PCL's OpenNI2Grabber), a live device\n"
+      "(openni2: for the first one attached, openni2:URI for one), an organized .pcd frame, or\n"
+      "a folder of them (frames in name order). Frames are numbered from 0. The box is in the "
+      "first processed frame's own pixels (u right, v down); the\n"
       "camera is the Kinect-class default (fx = fy = 525 at 640 x 480). For each frame N:\n"
       "DIR/frame_N.object.ply (the object's faces), DIR/frame_N.object.pcd (its points),\n"
       "DIR/frame_N.labels.txt (one 0/1 line per pixel, row-major, 1 = object) and\n"
@@ -173,7 +189,7 @@ int runCapture(const std::vector<std::string>& arguments) {
       "--all follows the object: each frame's box is the previous object's projection enlarged\n"
       "by 15% per side.\n\noptions");
   options.add_options()("help,h", "show this help")(
-      "input", po::value(&input)->required(), "capture: an organized .pcd or a folder of them")(
+      "input", po::value(&input)->required(), "capture: .oni, openni2:[URI], .pcd or a folder")(
       "rect", po::value(&rect_text)->required(), "the box u0,v0,u1,v1 in pixels")(
       "frame", po::value(&frame_number), "the frame to process (default 0)")(
       "all", po::bool_switch(&all), "every frame, following the object")(
@@ -192,34 +208,25 @@ int runCapture(const std::vector<std::string>& arguments) {
   PixelRect rect = parseRect(rect_text);
 
   // Everything about the first frame is read and checked before anything is written.
-  const std::vector<std::string> files = captureFrames(input);
-  if (frame_number < 0 || std::size_t(frame_number) >= files.size())
-    throw Error("--frame " + std::to_string(frame_number) + ": " + input + " has " +
-                std::to_string(files.size()) + " frame(s), numbered from 0");
-  std::vector<std::size_t> frames;
-  if (all) {
-    for (std::size_t k = 0; k < files.size(); ++k) frames.push_back(k);
-  } else {
-    frames.push_back(std::size_t(frame_number));
-  }
-  auto first = std::make_shared<Frame>(loadOrganizedPCD(files[frames.front()]));
-  BoxPrompt box = frameBox(files[frames.front()], *first, rect);
-  std::error_code error;
-  fs::create_directories(folder, error);
-  if (!fs::is_directory(folder)) throw Error(folder + ": cannot create the output folder");
-
   nlohmann::json report = {{"input", input},
                            {"rect", {rect.u_min, rect.v_min, rect.u_max, rect.v_max}},
                            {"follow", all},
                            {"frames", nlohmann::json::array()}};
   std::cout << std::fixed << std::setprecision(3);
-  for (std::size_t k = 0; k < frames.size(); ++k) {
-    const std::size_t index = frames[k];
-    const std::string& file = files[index];
-    Frame::Ptr frame = k == 0 ? first : std::make_shared<Frame>(loadOrganizedPCD(file));
-    if (k > 0) box = frameBox(file, *frame, box.rect);
-    FrameResult result = processFrame(index, file, frame, box, parameters, k == 0, folder);
-    std::cout << "frame " << index << " (" << file << "): object "
+  BoxPrompt box;
+  std::size_t processed = 0;
+  // One frame: the first one's box is checked before the output folder is created, so a bad
+  // box writes nothing; later ones follow the object.
+  auto process = [&](std::size_t index, const std::string& name, const Frame::Ptr& frame) {
+    box = frameBox(name, *frame, processed == 0 ? rect : box.rect);
+    if (processed == 0) {
+      std::error_code error;
+      fs::create_directories(folder, error);
+      if (!fs::is_directory(folder)) throw Error(folder + ": cannot create the output folder");
+    }
+    FrameResult result = processFrame(index, name, frame, box, parameters, processed == 0, folder);
+    ++processed;
+    std::cout << "frame " << index << " (" << name << "): object "
               << result.report["object_points"].get<std::int64_t>() << " points, "
               << result.report["seconds"].get<double>() << " s, box " << rectText(box.rect)
               << (result.object_points.empty() ? " (object lost: the box stays)" : "") << "\n";
@@ -228,6 +235,27 @@ int runCapture(const std::vector<std::string>& arguments) {
     // Following: the next box is this object's projection, enlarged by 15% per side.
     if (!result.object_points.empty())
       box.rect = boxAroundPoints(box.camera, result.object_points, 0.15).rect;
+  };
+
+  if (const auto source = openNI2Source(input)) {
+    // A recording or a live device, frame by frame as OpenNI2 delivers them.
+    playOpenNI2(*source, [&](std::size_t index, const Frame& cloud) {
+      if (!all && index < std::size_t(frame_number)) return true;
+      process(index, input + " frame " + std::to_string(index), std::make_shared<Frame>(cloud));
+      return all;
+    });
+    if (processed == 0)
+      throw Error("--frame " + std::to_string(frame_number) + ": " + input +
+                  " has fewer frames (numbered from 0)");
+  } else {
+    const std::vector<std::string> files = captureFrames(input);
+    if (frame_number < 0 || std::size_t(frame_number) >= files.size())
+      throw Error("--frame " + std::to_string(frame_number) + ": " + input + " has " +
+                  std::to_string(files.size()) + " frame(s), numbered from 0");
+    const std::size_t begin = all ? 0 : std::size_t(frame_number);
+    const std::size_t end = all ? files.size() : begin + 1;
+    for (std::size_t index = begin; index < end; ++index)
+      process(index, files[index], std::make_shared<Frame>(loadOrganizedPCD(files[index])));
   }
   std::cout << "outputs written to " << folder << "\n";
   return 0;

@@ -14,6 +14,7 @@
 #include "grabcut3d/error.h"
 #include "grabcut3d/io.h"
 #include "grabcut3d/mesh_conversion.h"
+#include "grabcut3d/oni_recording.h"
 #include "grabcut3d/prompt_io.h"
 #include "grabcut3d/synthetic_frame.h"
 #include "grabcut3d/synthetic_scene.h"
@@ -28,6 +29,7 @@ int runGenerate(const std::vector<std::string>& arguments) {
   bool no_wall = false;
   int frames = 0;
   double frame_noise = 1.0, orbit_degrees = 4.0;
+  bool oni = false;
   po::options_description options(
       "usage: grabcut3d generate --out DIR [--faces N] [--objects K] [--noise X] [--seed S]\n\n"
       "Writes DIR/scene.ply (binary PLY), DIR/scene.truth.txt (per face: 0 support, k object k),\n"
@@ -38,7 +40,8 @@ int runGenerate(const std::vector<std::string>& arguments) {
       "from object 1's box camera turning about the object by --orbit degrees per frame, "
       "per-pixel\n"
       "truth DIR/frames/frame_000.truth.txt (0 none or support, k object k) and the box of\n"
-      "object 1 in frame 0's pixels, DIR/frames/rect.txt (u0,v0,u1,v1).\n\noptions");
+      "object 1 in frame 0's pixels, DIR/frames/rect.txt (u0,v0,u1,v1); --oni records them as\n"
+      "DIR/frames/capture.oni too.\n\noptions");
   options.add_options()("help,h", "show this help")("out", po::value(&folder)->required(),
                                                     "output folder (created if missing)")(
       "faces", po::value(&spec.target_faces)->default_value(spec.target_faces),
@@ -53,7 +56,8 @@ int runGenerate(const std::vector<std::string>& arguments) {
       "frame-noise", po::value(&frame_noise)->default_value(frame_noise),
       "depth noise of the frames, in units of the Kinect v1's")(
       "orbit", po::value(&orbit_degrees)->default_value(orbit_degrees),
-      "camera turn between frames, degrees");
+      "camera turn between frames, degrees")(
+      "oni", po::bool_switch(&oni), "also record the frames as DIR/frames/capture.oni (OpenNI2)");
   if (!parseArguments(options, arguments)) return 0;
   spec.back_wall = !no_wall;
 
@@ -94,6 +98,7 @@ int runGenerate(const std::vector<std::string>& arguments) {
     const std::string frame_folder = folder + "/frames";
     ::mkdir(frame_folder.c_str(), 0755);
     const SyntheticObject& target = scene.objects.front();
+    std::vector<DepthColourFrame> recording;
     for (int k = 0; k < frames; ++k) {
       const PinholeCamera camera =
           orbitCamera(target.loose_box.camera, target.centre, k * orbit_degrees * M_PI / 180.0);
@@ -104,7 +109,15 @@ int runGenerate(const std::vector<std::string>& arguments) {
       std::vector<std::int32_t> truth(frame.labels);
       for (auto& label : truth) label = std::max(label, 0);
       writeLabels(frame_folder + stem + ".truth.txt", truth);
+      if (oni) {
+        DepthColourFrame& recorded = recording.emplace_back();
+        recorded.width = camera.width, recorded.height = camera.height;
+        recorded.depth_mm = frame.depth_mm;
+        for (const auto& rgb : frame.rgb)
+          recorded.rgb.insert(recorded.rgb.end(), rgb.begin(), rgb.end());
+      }
     }
+    if (oni) writeOniRecording(frame_folder + "/capture.oni", recording, target.loose_box.camera);
     const PixelRect& r = target.loose_box.rect;
     writeTextFileAtomically(frame_folder + "/rect.txt",
                             std::to_string(int(std::floor(r.u_min))) + "," +

@@ -21,7 +21,7 @@ constexpr const char* kUsage =
     "  segment    segment a mesh with the boxes of a prompt file\n"
     "  generate   write a synthetic scene with ground truth and one prompt per object\n"
     "  render     draw a scene, its segmentation and its boxes into a PNG (needs X or xvfb-run)\n"
-    "  capture    extract the object in a box from organized depth frames (.pcd), frame by frame\n"
+    "  capture    extract the object in a box from a depth capture (.oni, OpenNI2 device, .pcd)\n"
     "\n"
     "Run 'grabcut3d COMMAND --help' for the options of a command.\n";
 

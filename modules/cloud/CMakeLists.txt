@@ -8,6 +8,7 @@ grabcut3d_add_module(cloud
     src/cloud_io.cpp
     src/frame_camera.cpp
     src/grabcut3d_cloud.cpp
+    src/oni_recording.cpp
     src/organized_mesh.cpp
   PUBLIC_DEPENDS
     grabcut3d::core pcl_common pcl_search pcl_kdtree pcl_features pcl_surface

@@ -33,7 +33,8 @@ iou() {
 
 case $mode in
 generated)
-  run "$cli" generate --out "$work/scene" --faces 40000 --objects 3 --seed 2 --frames 5 --orbit 8
+  run "$cli" generate --out "$work/scene" --faces 40000 --objects 3 --seed 2 --frames 5 --orbit 8 \
+    --oni
   frames=$work/scene/frames
   rect=$(cat "$frames/rect.txt")
   run "$cli" capture --input "$frames" --rect "$rect" --all --output "$work/all"
@@ -59,6 +60,18 @@ generated)
   cmp -s "$work/file/frame_0.labels.txt" "$work/one/frame_2.labels.txt" &&
     fail "frame 3 and frame 2 gave the same labels"
   "$cli" capture --help | grep -q -- "--all" || fail "capture --help does not describe --all"
+  # The same frames as an OpenNI2 recording, played through PCL's OpenNI2Grabber.
+  [ -s "$frames/capture.oni" ] || fail "generate --oni wrote no capture.oni"
+  run "$cli" capture --input "$frames/capture.oni" --rect "$rect" --all --output "$work/oni"
+  for n in 0 1 2 3 4; do
+    frame_outputs "$work/oni" $n 307200
+    value=$(iou "$work/oni/frame_$n.labels.txt" "$frames/frame_00$n.truth.txt" 1)
+    echo "frame $n from capture.oni: IoU $value"
+    awk -v x="$value" 'BEGIN { exit !(x >= 0.9) }' || fail "capture.oni frame $n: IoU $value < 0.9"
+  done
+  run "$cli" capture --input "$frames/capture.oni" --rect "$rect" --frame 3 --output "$work/oni3"
+  frame_outputs "$work/oni3" 3 307200
+  [ "$(ls "$work/oni3" | grep -c '\.png$')" -eq 1 ] || fail "--frame 3 of capture.oni wrote other frames"
   ;;
 osd)
   [ -f "$shared/osd/test0.pcd" ] || { echo "SKIP: $shared/osd/test0.pcd is absent"; exit 77; }

@@ -242,6 +242,13 @@ check_capture capture_empty_folder "empty_capture: no .pcd file in the folder" -
   --rect 0,0,3,2
 check_capture capture_frame_out_of_range "--frame 5: frame.pcd has 1 frame(s)" --input frame.pcd \
   --rect 0,0,3,2 --frame 5
+echo 'not a recording' > junk.oni
+check_capture capture_oni_missing "missing.oni: No such file" --input missing.oni --rect 0,0,3,2
+check_capture capture_oni_not_a_recording "junk.oni: OpenNI2 cannot open it" --input junk.oni \
+  --rect 0,0,3,2
+# No depth camera is attached where the tests run.
+check_capture capture_no_device "openni2:: no OpenNI2 device is attached" --input openni2: \
+  --rect 0,0,3,2
 echo 'ONI?' > capture.avi
 check_capture capture_unknown_format "capture.avi: unknown capture format '.avi'" \
   --input capture.avi --rect 0,0,3,2
