@@ -191,7 +191,7 @@ int main(int argc, char** argv) try {
   std::string suite, data, out, method_list, images;
   bool jitter = false, do_sweep = false, tune_peers = false;
   Learned learned;
-  std::vector<double> ours(3, NAN);
+  std::vector<double> ours(4, NAN);
   po::options_description options(
       "usage: grabcut3d_eval --suite synthetic|osd|psb --data DIR --out OUTDIR [--methods LIST] "
       "[--jitter] [--sweep] [--tune-peers]\n\n"
@@ -212,6 +212,7 @@ int main(int argc, char** argv) try {
       "gamma", po::value(&ours[0]), "grabcut3d_given: gamma (default the library's)")(
       "sigma-u", po::value(&ours[1]), "grabcut3d_given: sigma_u")("sigma-v", po::value(&ours[2]),
                                                                   "grabcut3d_given: sigma_v")(
+      "hole-bridge", po::value(&ours[3]), "grabcut3d_given: hole_bridge_links")(
       "mincut-radius",
       po::value(&learned.mincut.radius_factor)->default_value(learned.mincut.radius_factor),
       "pcl_mincut radius factor")(
@@ -235,10 +236,12 @@ int main(int argc, char** argv) try {
   if (suite != "synthetic" && suite != "osd" && suite != "psb")
     throw Error("--suite must be synthetic, osd or psb (got '" + suite + "')");
   if (data.empty() || out.empty()) throw Error("--data and --out are required");
-  for (std::size_t k = 0; k < 3; ++k) {
+  double* const given[] = {&learned.ours.gamma, &learned.ours.sigma_u, &learned.ours.sigma_v,
+                           &learned.ours.hole_bridge_links};
+  for (std::size_t k = 0; k < ours.size(); ++k) {
     if (std::isnan(ours[k])) continue;
     learned.ours_given = true;
-    (k == 0 ? learned.ours.gamma : k == 1 ? learned.ours.sigma_u : learned.ours.sigma_v) = ours[k];
+    *given[k] = ours[k];
   }
   validateParameters(learned.ours);
   std::set<std::string> only;

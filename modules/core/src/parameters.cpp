@@ -24,6 +24,8 @@ void validateParameters(const Parameters& p) {
   require(std::isfinite(p.sigma_u) && p.sigma_u > 0.0, "sigma_u", p.sigma_u, "a finite value > 0");
   require(p.hard_background_cost > 0.0, "hard_background_cost", p.hard_background_cost,
           "a value > 0 (infinity for hard constraints)");
+  require(std::isfinite(p.hole_bridge_links) && p.hole_bridge_links >= 0.0, "hole_bridge_links",
+          p.hole_bridge_links, "a finite value >= 0");
   require(p.max_iterations >= 1 && p.max_iterations <= 1000, "max_iterations", p.max_iterations,
           "an integer in [1, 1000]");
 }

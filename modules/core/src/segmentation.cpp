@@ -158,6 +158,10 @@ SegmentationResult GrabCutSolver::segment(
   FlowNetwork network(graph, result.weights, initial_foreground, parameters_);
   result.timings.emplace_back("graph_build", watch.lap());
 
+  const double hole_bridge =
+      parameters_.keep_largest_component && parameters_.hole_bridge_links > 0.0
+          ? parameters_.hole_bridge_links * medianLinkLength(graph)
+          : 0.0;
   double data_seconds = 0.0, flow_seconds = 0.0, filter_seconds = 0.0;
   std::vector<std::uint8_t> foreground = initial_foreground;
   while (result.iterations < parameters_.max_iterations) {
@@ -169,7 +173,7 @@ SegmentationResult GrabCutSolver::segment(
     std::vector<std::uint8_t> labels = network.labels();
     flow_seconds += watch.lap();
     if (parameters_.keep_largest_component) {
-      labels = keepLargestComponent(graph, labels, data.background_cost);
+      labels = keepLargestComponent(graph, labels, data.background_cost, hole_bridge);
     }
     filter_seconds += watch.lap();
     ++result.iterations;

@@ -11,6 +11,16 @@ namespace grabcut3d {
 /// of largest total `weight` (one entry per node; empty: the face areas). Ties go to the part
 /// holding the smallest node index. `labels` has one entry per node (1 = object).
 ///
+/// `hole_bridge` > 0 (a length, in the units of the positions) also keeps parts that lie across
+/// a hole of the surface: where the graph falls apart into separate pieces (no path of links at
+/// all, e.g. where a depth camera's mesher drops the faces seen edge-on at a bowl's rim or a
+/// box's top edge), a piece's heaviest part is kept when one of its border nodes (fewer than
+/// three links: a face with an open edge) lies within `hole_bridge` of a border node of a kept
+/// part, repeatedly, so the object is not cut at the scanner's holes. Parts separated from the
+/// kept one by nodes labelled background (a patch of table cut loose) are still dropped: that
+/// separation is evidence, a hole is not; and where a box cuts a surface the faces at the cut
+/// keep their links (to the ring of the box region), so they are no border.
+///
 /// Why: the energy calls object anything the cut can enclose along concave creases, so besides
 /// the target it can pick up pockets of other things that lie in the box, such as the inside
 /// of a neighbouring cup or the strip of a neighbour's chamfered crease. The user drew the box
@@ -21,6 +31,11 @@ namespace grabcut3d {
 /// Parameters::keep_largest_component turns it off.
 std::vector<std::uint8_t> keepLargestComponent(const SurfaceGraph& graph,
                                                const std::vector<std::uint8_t>& labels,
-                                               const std::vector<double>& weight = {});
+                                               const std::vector<double>& weight = {},
+                                               double hole_bridge = 0.0);
+
+/// The median of the graph's link lengths (geodesic), 0 for a graph without links: the
+/// sampling distance of the surface, the unit of Parameters::hole_bridge_links.
+double medianLinkLength(const SurfaceGraph& graph);
 
 }  // namespace grabcut3d

@@ -33,6 +33,12 @@ struct Parameters {
   /// After each cut, keep only the object's connected part of largest area (see
   /// component_filter.h). Not in the paper: false gives the paper's method exactly.
   bool keep_largest_component = true;
+  /// With the filter: object parts on separate pieces of the surface (no path of links at all,
+  /// e.g. split by a depth camera's mesher at silhouettes) count as one part when they come
+  /// within this many median link lengths of each other; 0 turns the bridging off
+  /// (component_filter.h). 32 was fixed on the OSD learn frames (docs/parameters.md): about
+  /// 3 cm on a Kinect frame at 1 m, a few faces' width on the generated scenes.
+  double hole_bridge_links = 32.0;
 };
 
 /// Throws grabcut3d::Error naming the first parameter out of its range.
