@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Every figure of docs/evaluation.md: builds grabcut3d and grabcut3d_eval (Release, scripts/build.sh),
+# generates the synthetic scenes, runs the learn-part sweeps and the three suites into out/.
+# Needs ../shared/datasets (OSD, PSB). About 30 minutes on the 2-core machine, single thread.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+cd "$root"
+bash scripts/build.sh grabcut3d grabcut3d_eval
+build=${GRABCUT3D_BUILD_DIR:-$root/build}
+E=$build/apps/eval/grabcut3d_eval
+D=../shared/datasets
+[ -d "$D/osd" ] && [ -d "$D/psb" ] || { echo "evaluate.sh: $D/osd and $D/psb are needed" >&2; exit 2; }
+mkdir -p data/synthetic data/osd_learn
+# synthetic: learn = odd seeds, test = even seeds (disjoint from the unit tests' seeds 2 and 4)
+for s in 1 3 5 7 6 8 10 12; do
+  [ -f data/synthetic/seed$s/scene.ply ] ||
+    "$build/apps/cli/grabcut3d" generate --out data/synthetic/seed$s --faces 100000 --seed $s --noise 0.1 > /dev/null
+done
+ln -sf "$root/$D"/osd/learn*.pcd data/osd_learn/
+# 1. learn-part sweeps: ours (gamma, sigma_u, sigma_v) and the peers' parameters
+"$E" --suite osd --data data/osd_learn --out out/osd_sweep --methods none --sweep --tune-peers
+"$E" --suite synthetic --data data/synthetic --out out/synthetic_sweep --methods none --sweep --tune-peers
+# 2. the comparisons: the peers with their learn-part parameters; grabcut3d_given = ours with
+#    the OSD learn-part optimum (gamma 450, sigma_u 2, sigma_v 1)
+"$E" --suite osd --data $D/osd --out out/osd --jitter --images out/osd/frames \
+  --gamma 450 --sigma-u 2 --sigma-v 1 --lccp-margin 0.1
+"$E" --suite synthetic --data data/synthetic --out out/synthetic --jitter \
+  --mincut-sigma 0.02 --lccp-margin 0.1 --lccp-concavity 5
+"$E" --suite psb --data $D/psb --out out/psb \
+  --methods box_only,grabcut3d,grabcut3d_one_iteration,grabcut3d_paper,pcl_mincut,pcl_lccp
+echo "evaluate.sh: tables in out/{osd,synthetic,psb}/summary.md, sweeps in out/*_sweep/sweep.md"
