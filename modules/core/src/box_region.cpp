@@ -200,8 +200,15 @@ BoxRegion regionOf(const MeshView& view, const std::vector<std::int32_t>& foregr
       const bool in_f = next < foreground_faces.size() && foreground_faces[next] == f;
       if (in_f) ++next;
       int hits = 0;
-      for (std::int64_t k = 0; k < faces.size(f) && hits < 2 && !in_f; ++k)
-        hits += vertex[corner_vertex(f, k)] == kForeground;
+      if (!in_f) {
+        const std::int64_t size = faces.size(f);
+        const auto corners = faces.corners(f);
+        for (std::int64_t k = 0; k < size && hits < 2; ++k) {
+          const std::int64_t v = corners[k];
+          if (v < 0 || v >= view.num_points) detail::throwVertexOutOfRange(f, v, view.num_points);
+          hits += vertex[v] == kForeground;
+        }
+      }
       if (in_f || hits >= 2) {
         region.faces.push_back(static_cast<std::int32_t>(f));
         region.foreground.push_back(in_f ? 1 : 0);
