@@ -191,7 +191,7 @@ int main(int argc, char** argv) try {
   std::string suite, data, out, method_list, images;
   bool jitter = false, do_sweep = false, tune_peers = false;
   Learned learned;
-  std::vector<double> ours(4, NAN);
+  std::vector<double> ours(6, NAN);
   po::options_description options(
       "usage: grabcut3d_eval --suite synthetic|osd|psb --data DIR --out OUTDIR [--methods LIST] "
       "[--jitter] [--sweep] [--tune-peers]\n\n"
@@ -213,6 +213,8 @@ int main(int argc, char** argv) try {
       "sigma-u", po::value(&ours[1]), "grabcut3d_given: sigma_u")("sigma-v", po::value(&ours[2]),
                                                                   "grabcut3d_given: sigma_v")(
       "hole-bridge", po::value(&ours[3]), "grabcut3d_given: hole_bridge_links")(
+      "max-iterations", po::value(&ours[4]), "grabcut3d_given: max_iterations")(
+      "hidden-weight", po::value(&ours[5]), "grabcut3d_given: hidden_part_weight")(
       "mincut-radius",
       po::value(&learned.mincut.radius_factor)->default_value(learned.mincut.radius_factor),
       "pcl_mincut radius factor")(
@@ -241,7 +243,13 @@ int main(int argc, char** argv) try {
   for (std::size_t k = 0; k < ours.size(); ++k) {
     if (std::isnan(ours[k])) continue;
     learned.ours_given = true;
-    *given[k] = ours[k];
+    if (k < 4) {
+      *given[k] = ours[k];
+    } else if (k == 5) {
+      learned.ours.hidden_part_weight = ours[k];
+    } else {
+      learned.ours.max_iterations = static_cast<int>(ours[k]);
+    }
   }
   validateParameters(learned.ours);
   std::set<std::string> only;

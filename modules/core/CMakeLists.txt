@@ -18,6 +18,7 @@ grabcut3d_add_module(core
     src/prompt_io.cpp
     src/segmentation.cpp
     src/surface_graph.cpp
+    src/visibility.cpp
   PUBLIC_DEPENDS
     Eigen3::Eigen pcl_common ${VTK_LIBRARIES}
   PRIVATE_DEPENDS

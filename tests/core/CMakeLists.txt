@@ -3,6 +3,7 @@ grabcut3d_add_test(test_core
     test_box_prompt.cpp
     test_box_region.cpp
     test_component_filter.cpp
+    test_visibility.cpp
     test_data_term.cpp
     test_edge_weights.cpp
     test_grabcut3d_mesh.cpp

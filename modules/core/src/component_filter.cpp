@@ -147,9 +147,19 @@ std::vector<std::uint8_t> keepLargestComponent(const SurfaceGraph& graph,
   return kept;
 }
 
-double medianLinkLength(const SurfaceGraph& graph) {
-  if (graph.geodesic.empty()) return 0.0;
-  std::vector<double> lengths = graph.geodesic;
+double medianLinkLength(const SurfaceGraph& graph, const std::vector<std::uint8_t>& nodes) {
+  std::vector<double> lengths;
+  if (nodes.empty()) {
+    lengths = graph.geodesic;
+  } else {
+    if (nodes.size() != static_cast<std::size_t>(graph.numNodes()))
+      throw Error("median link length: " + std::to_string(nodes.size()) + " flags for " +
+                  std::to_string(graph.numNodes()) + " nodes");
+    for (std::int32_t i = 0; i < graph.numNodes(); ++i)
+      for (std::int64_t k = graph.offsets[i]; k < graph.offsets[i + 1]; ++k)
+        if (nodes[i] || nodes[graph.neighbors[k]]) lengths.push_back(graph.geodesic[k]);
+  }
+  if (lengths.empty()) return 0.0;
   const auto middle = lengths.begin() + lengths.size() / 2;
   std::nth_element(lengths.begin(), middle, lengths.end());
   return *middle;

@@ -53,7 +53,11 @@ std::shared_ptr<const SurfaceGraph> GrabCut3DMesh::getGraph() {
   prepareInput();
   Stopwatch watch;
   // The whole graph needs the whole mesh as flat arrays: one copy, counted with the adjacency.
-  graph_ = std::make_shared<const SurfaceGraph>(buildFaceGraph(toMeshArrays(*view_), &topology_));
+  const MeshArrays arrays = toMeshArrays(*view_);
+  // A non-finite vertex fails even when no face uses it, after any bad face, as in the box
+  // region path (faceCentroids checks in that order).
+  if (vertex_scan_.first_non_finite >= 0) faceCentroids(arrays);
+  graph_ = std::make_shared<const SurfaceGraph>(buildFaceGraph(arrays, &topology_));
   input_timings_.emplace_back("adjacency", watch.lap());
   return graph_;
 }
@@ -90,7 +94,7 @@ void GrabCut3DMesh::runOnBoxRegion() {
   watch.lap();
   auto graph = std::make_shared<const SurfaceGraph>(buildFaceGraph(region.mesh, &topology_));
   region_timings.emplace_back("adjacency", watch.lap());
-  result_ = GrabCutSolver(graph, parameters_).segment(region.foreground);
+  result_ = GrabCutSolver(graph, parameters_).segment(region.foreground, boxes_);
   result_.timings.insert(result_.timings.begin(), region_timings.begin(), region_timings.end());
   watch.lap();
   std::vector<std::uint8_t> labels(static_cast<std::size_t>(view_->num_faces), 0);

@@ -26,6 +26,8 @@ void validateParameters(const Parameters& p) {
           "a value > 0 (infinity for hard constraints)");
   require(std::isfinite(p.hole_bridge_links) && p.hole_bridge_links >= 0.0, "hole_bridge_links",
           p.hole_bridge_links, "a finite value >= 0");
+  require(p.hidden_part_weight >= 0.0 && p.hidden_part_weight <= 1.0, "hidden_part_weight",
+          p.hidden_part_weight, "a value in [0, 1]");
   require(p.max_iterations >= 1 && p.max_iterations <= 1000, "max_iterations", p.max_iterations,
           "an integer in [1, 1000]");
 }

@@ -7,6 +7,7 @@
 #include "grabcut3d/error.h"
 #include "grabcut3d/max_flow.h"
 #include "grabcut3d/stopwatch.h"
+#include "grabcut3d/visibility.h"
 
 namespace grabcut3d {
 
@@ -138,13 +139,18 @@ SegmentationResult GrabCutSolver::segment(const std::vector<BoxPrompt>& boxes) c
   Stopwatch watch;
   const std::vector<std::uint8_t> inside = insideAllFrusta(graph_->positions, boxes);
   const double frustum_seconds = watch.lap();
-  SegmentationResult result = segment(inside);
+  SegmentationResult result = segment(inside, boxes);
   result.timings.insert(result.timings.begin(), {"frustum", frustum_seconds});
   return result;
 }
 
 SegmentationResult GrabCutSolver::segment(
     const std::vector<std::uint8_t>& initial_foreground) const {
+  return segment(initial_foreground, {});
+}
+
+SegmentationResult GrabCutSolver::segment(const std::vector<std::uint8_t>& initial_foreground,
+                                          const std::vector<BoxPrompt>& boxes) const {
   const SurfaceGraph& graph = *graph_;
   if (initial_foreground.size() != static_cast<std::size_t>(graph.numNodes())) {
     throw Error("segment: the initial foreground has " + std::to_string(initial_foreground.size()) +
@@ -158,10 +164,20 @@ SegmentationResult GrabCutSolver::segment(
   FlowNetwork network(graph, result.weights, initial_foreground, parameters_);
   result.timings.emplace_back("graph_build", watch.lap());
 
-  const double hole_bridge =
-      parameters_.keep_largest_component && parameters_.hole_bridge_links > 0.0
-          ? parameters_.hole_bridge_links * medianLinkLength(graph)
-          : 0.0;
+  const double link_length =
+      parameters_.keep_largest_component ? medianLinkLength(graph, initial_foreground) : 0.0;
+  const double hole_bridge = parameters_.hole_bridge_links * link_length;
+  // Parts are weighed by the data term's cost, the faces the box cameras cannot see less.
+  std::vector<double> hidden_factor;
+  if (parameters_.keep_largest_component && parameters_.hidden_part_weight < 1.0 &&
+      !boxes.empty()) {
+    const std::vector<std::uint8_t> visible =
+        visibleInBoxes(graph.positions, initial_foreground, boxes, 4.0 * link_length);
+    hidden_factor.resize(visible.size());
+    for (std::size_t i = 0; i < visible.size(); ++i)
+      hidden_factor[i] = visible[i] ? 1.0 : parameters_.hidden_part_weight;
+  }
+  std::vector<double> part_weight;
   double data_seconds = 0.0, flow_seconds = 0.0, filter_seconds = 0.0;
   std::vector<std::uint8_t> foreground = initial_foreground;
   while (result.iterations < parameters_.max_iterations) {
@@ -173,7 +189,9 @@ SegmentationResult GrabCutSolver::segment(
     std::vector<std::uint8_t> labels = network.labels();
     flow_seconds += watch.lap();
     if (parameters_.keep_largest_component) {
-      labels = keepLargestComponent(graph, labels, data.background_cost, hole_bridge);
+      part_weight = data.background_cost;
+      for (std::size_t i = 0; i < hidden_factor.size(); ++i) part_weight[i] *= hidden_factor[i];
+      labels = keepLargestComponent(graph, labels, part_weight, hole_bridge);
     }
     filter_seconds += watch.lap();
     ++result.iterations;

@@ -34,8 +34,10 @@ std::vector<std::uint8_t> keepLargestComponent(const SurfaceGraph& graph,
                                                const std::vector<double>& weight = {},
                                                double hole_bridge = 0.0);
 
-/// The median of the graph's link lengths (geodesic), 0 for a graph without links: the
-/// sampling distance of the surface, the unit of Parameters::hole_bridge_links.
-double medianLinkLength(const SurfaceGraph& graph);
+/// The median length (geodesic) of the links with an end in `nodes` (one flag per node; empty:
+/// all links), 0 when there is none: the sampling distance of the surface, the unit of
+/// Parameters::hole_bridge_links. The solver passes F, whose links are the same in the box
+/// region's graph and in the whole mesh's.
+double medianLinkLength(const SurfaceGraph& graph, const std::vector<std::uint8_t>& nodes = {});
 
 }  // namespace grabcut3d

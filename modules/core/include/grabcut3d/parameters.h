@@ -39,6 +39,12 @@ struct Parameters {
   /// (component_filter.h). 32 was fixed on the OSD learn frames (docs/parameters.md): about
   /// 3 cm on a Kinect frame at 1 m, a few faces' width on the generated scenes.
   double hole_bridge_links = 32.0;
+  /// With the filter: the weight of a part's faces that the box camera cannot see (behind a
+  /// nearer surface of the box, visibility.h) against the faces it sees, when the parts are
+  /// compared: the user drew the box around what they saw, not around a neighbour hidden
+  /// behind it. 1 weighs all alike; 0.25 was fixed on the synthetic learn scenes' jittered
+  /// boxes (docs/parameters.md).
+  double hidden_part_weight = 0.25;
 };
 
 /// Throws grabcut3d::Error naming the first parameter out of its range.

@@ -47,6 +47,10 @@ class GrabCutSolver {
 
   /// Refines the initial foreground F (one entry per node, 1 = inside the boxes).
   SegmentationResult segment(const std::vector<std::uint8_t>& initial_foreground) const;
+  /// The same, with the boxes that made F, for the terms that look through their cameras
+  /// (Parameters::hidden_part_weight).
+  SegmentationResult segment(const std::vector<std::uint8_t>& initial_foreground,
+                             const std::vector<BoxPrompt>& boxes) const;
   /// F from the boxes' frusta (node positions), then segment(F).
   SegmentationResult segment(const std::vector<BoxPrompt>& boxes) const;
 
