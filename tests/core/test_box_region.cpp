@@ -14,6 +14,7 @@
 
 #include "grabcut3d/box_region.h"
 #include "grabcut3d/error.h"
+#include "grabcut3d/grabcut3d_mesh.h"
 #include "grabcut3d/mesh_conversion.h"
 #include "grabcut3d/mesh_view.h"
 #include "test_meshes.h"
@@ -194,6 +195,30 @@ TEST(BoxRegion, BadMeshesGiveTheErrorsOfTheCentroidPass) {
     EXPECT_EQ(message(*mesh), centroid_message(*mesh));
   }
   EXPECT_THROW(facesInsideAllFrusta(viewOfMeshArrays(testing::tetrahedron()), {}, {}), Error);
+}
+
+TEST(BoxRegion, BothGrabCutModesRejectAnUnusedNonFiniteVertex) {
+  MeshArrays mesh = testing::grid(4, 4);
+  for (Eigen::Vector3f& p : mesh.points) p = {p.x() / 4 - 0.5f, p.y() / 4 - 0.5f, 2.0f};
+  mesh.points.emplace_back(std::nanf(""), 0.0f, 0.0f);  // no face uses it
+  auto polygon_mesh = std::make_shared<pcl::PolygonMesh>(polygonMeshFromArrays(mesh));
+  BoxPrompt box;
+  box.rect = {0, 0, 640, 480};
+  for (bool restrict : {true, false}) {
+    GrabCut3DMesh grabcut;
+    grabcut.setInputMesh(polygon_mesh);
+    grabcut.setRestrictToBoxRegion(restrict);
+    grabcut.setBoxes({box});
+    pcl::PointIndices faces;
+    try {
+      grabcut.segment(faces);
+      ADD_FAILURE() << "no error, restrict " << restrict;
+    } catch (const Error& error) {
+      EXPECT_NE(std::string(error.what()).find("vertex 25 has a non-finite coordinate"),
+                std::string::npos)
+          << error.what();
+    }
+  }
 }
 
 }  // namespace
