@@ -107,7 +107,7 @@ std::vector<std::int32_t> insideAllFrusta(const MeshView& view, const VertexScan
       if (in_all) inside.push_back(static_cast<std::int32_t>(f));
     }
   });
-  // After the faces, as buildFaceGraph checks: a bad face is reported before a bad vertex.
+  // After the faces, as faceCentroids checks: a bad face is reported before a bad vertex.
   if (scan.first_non_finite >= 0) detail::throwNotFinite(scan.first_non_finite);
   return inside;
 }
