@@ -14,9 +14,9 @@ mkdir -p "$build"
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DGRABCUT3D_SANITIZE=ON \
   > "$build/configure.log" 2>&1 || { cat "$build/configure.log" >&2; exit 1; }
 cmake --build "$build" -j "${GRABCUT3D_JOBS:-2}" --target \
-  test_core test_synthetic test_evaluation grabcut3d fuzz_prompt fuzz_segment
+  test_core test_synthetic test_evaluation test_cloud grabcut3d fuzz_prompt fuzz_segment
 export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:halt_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 cd "$build"
 ctest --output-on-failure -j "${GRABCUT3D_JOBS:-2}" \
-  -R '^(MeshGraph|BoxPrompt|EdgeWeights|DataTerm|Segmentation|MaxFlowTest|GrabCut3DMesh|Generated|PromptIo|LabelsIo|AtomicWrite|MeshIo|SyntheticScene|BinaryScores|ConsistencyError|ContingencyTable|CutDiscrepancy|HammingDistance|LabelTransfer|NormalizedProbabilisticRandIndex|ProbabilisticRandIndex|RandIndex|SegmentationComparison|cli$|bad_inputs|fuzz_smoke)'
+  -R '^(MeshGraph|BoxPrompt|EdgeWeights|DataTerm|Segmentation|MaxFlowTest|GrabCut3DMesh|Generated|PromptIo|LabelsIo|AtomicWrite|MeshIo|SyntheticScene|BinaryScores|ConsistencyError|ContingencyTable|CutDiscrepancy|HammingDistance|LabelTransfer|NormalizedProbabilisticRandIndex|ProbabilisticRandIndex|RandIndex|SegmentationComparison|CloudGraph|FrameCamera|OrganizedMesh\.Unorganized|OniRecording|GrabCut3DCloud\.Missing|cli$|bad_inputs|fuzz_smoke)'

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -65,10 +66,9 @@ std::string rectText(const PixelRect& r) {
   return out.str();
 }
 
-/// The box of `rect` in the frame's own pixels: wholly outside the image is an error, partly
-/// outside is clipped to it.
-BoxPrompt frameBox(const std::string& file, const Frame& frame, const PixelRect& rect) {
-  const PinholeCamera camera = kinectCamera(int(frame.width), int(frame.height));
+/// The box of `rect` in the frame's own pixels, seen by the frame's `camera`: wholly outside
+/// the image is an error, partly outside is clipped to it.
+BoxPrompt frameBox(const std::string& file, const PinholeCamera& camera, const PixelRect& rect) {
   try {
     validateBoxPrompt({camera, rect, std::nullopt});
   } catch (const Error& error) {
@@ -180,9 +180,10 @@ int runCapture(const std::vector<std::string>& arguments) {
       "Extracts the object in the box from the organized frames of a depth-camera capture.\n"
       "CAPTURE: an OpenNI2 recording (.oni, read through PCL's OpenNI2Grabber), a live device\n"
       "(openni2: for the first one attached, openni2:URI for one), an organized .pcd frame, or\n"
-      "a folder of them (frames in name order). Frames are numbered from 0. The box is in the "
-      "first processed frame's own pixels (u right, v down); the\n"
-      "camera is the Kinect-class default (fx = fy = 525 at 640 x 480). For each frame N:\n"
+      "a folder of them (frames in name order). Frames are numbered from 0. The box is in the\n"
+      "first processed frame's own pixels (u right, v down), seen by the recording's camera\n"
+      "(OpenNI2: the device's depth focal length) or, for PCD frames, the Kinect-class default\n"
+      "(fx = fy = 525 at 640 x 480). For each frame N:\n"
       "DIR/frame_N.object.ply (the object's faces), DIR/frame_N.object.pcd (its points),\n"
       "DIR/frame_N.labels.txt (one 0/1 line per pixel, row-major, 1 = object) and\n"
       "DIR/frame_N.png (the colour image, object in orange, box in cyan); DIR/report.json.\n"
@@ -217,8 +218,9 @@ int runCapture(const std::vector<std::string>& arguments) {
   std::size_t processed = 0;
   // One frame: the first one's box is checked before the output folder is created, so a bad
   // box writes nothing; later ones follow the object.
-  auto process = [&](std::size_t index, const std::string& name, const Frame::Ptr& frame) {
-    box = frameBox(name, *frame, processed == 0 ? rect : box.rect);
+  auto process = [&](std::size_t index, const std::string& name, const Frame::Ptr& frame,
+                     const PinholeCamera& camera) {
+    box = frameBox(name, camera, processed == 0 ? rect : box.rect);
     if (processed == 0) {
       std::error_code error;
       fs::create_directories(folder, error);
@@ -239,9 +241,10 @@ int runCapture(const std::vector<std::string>& arguments) {
 
   if (const auto source = openNI2Source(input)) {
     // A recording or a live device, frame by frame as OpenNI2 delivers them.
-    playOpenNI2(*source, [&](std::size_t index, const Frame& cloud) {
+    playOpenNI2(*source, [&](std::size_t index, const Frame& cloud, const PinholeCamera& camera) {
       if (!all && index < std::size_t(frame_number)) return true;
-      process(index, input + " frame " + std::to_string(index), std::make_shared<Frame>(cloud));
+      process(index, input + " frame " + std::to_string(index), std::make_shared<Frame>(cloud),
+              camera);
       return all;
     });
     if (processed == 0)
@@ -254,10 +257,20 @@ int runCapture(const std::vector<std::string>& arguments) {
                   std::to_string(files.size()) + " frame(s), numbered from 0");
     const std::size_t begin = all ? 0 : std::size_t(frame_number);
     const std::size_t end = all ? files.size() : begin + 1;
-    for (std::size_t index = begin; index < end; ++index)
-      process(index, files[index], std::make_shared<Frame>(loadOrganizedPCD(files[index])));
+    for (std::size_t index = begin; index < end; ++index) {
+      auto frame = std::make_shared<Frame>(loadOrganizedPCD(files[index]));
+      // PCD frames carry no calibration: the Kinect-class default.
+      process(index, files[index], frame, kinectCamera(int(frame->width), int(frame->height)));
+    }
   }
   std::cout << "outputs written to " << folder << "\n";
+  if (openNI2Source(input)) {
+    // Every output is written. OpenNI2's teardown at exit, with the OniFile player of the
+    // recording still open, crashes now and then in libOpenNI2: leave without it.
+    std::cout.flush();
+    std::cerr.flush();
+    std::_Exit(0);
+  }
   return 0;
 }
 

@@ -40,8 +40,11 @@ TEST(OniRecording, GeneratedFramesPlayBackThroughTheOpenNI2Grabber) {
   writeOniRecording(path, frames, kinectCamera());
 
   std::vector<std::size_t> seen;
-  playOpenNI2(path, [&](std::size_t k, const pcl::PointCloud<pcl::PointXYZRGBA>& cloud) {
+  playOpenNI2(path, [&](std::size_t k, const pcl::PointCloud<pcl::PointXYZRGBA>& cloud,
+                        const PinholeCamera& camera) {
     seen.push_back(k);
+    EXPECT_NEAR(camera.fx, 525.0, 1e-3);  // from the recorded field of view
+    EXPECT_EQ(camera.cx, 319.5);
     EXPECT_EQ(cloud.width, 640u);
     EXPECT_EQ(cloud.height, 480u);
     if (k >= frames.size() || cloud.size() != 640u * 480u) return false;
@@ -67,14 +70,15 @@ TEST(OniRecording, GeneratedFramesPlayBackThroughTheOpenNI2Grabber) {
 
 TEST(OniRecording, MissingRecordingsAndAbsentDevicesAreClearErrors) {
   try {
-    playOpenNI2("/nonexistent/capture.oni", [](std::size_t, const auto&) { return true; });
+    playOpenNI2("/nonexistent/capture.oni",
+                [](std::size_t, const auto&, const auto&) { return true; });
     FAIL();
   } catch (const Error& error) {
     EXPECT_NE(std::string(error.what()).find("capture.oni"), std::string::npos) << error.what();
   }
   // This machine has no sensor attached (CI never has one): the live source says so.
   try {
-    playOpenNI2("", [](std::size_t, const auto&) { return false; });
+    playOpenNI2("", [](std::size_t, const auto&, const auto&) { return false; });
     GTEST_SKIP() << "an OpenNI2 device is attached: the no-device error cannot be checked";
   } catch (const Error& error) {
     EXPECT_NE(std::string(error.what()).find("no OpenNI2 device is attached"), std::string::npos)

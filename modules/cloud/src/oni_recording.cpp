@@ -223,9 +223,7 @@ void writeOniRecording(const std::string& path, const std::vector<DepthColourFra
   });
 }
 
-void playOpenNI2(const std::string& source,
-                 const std::function<bool(std::size_t frame,
-                                          const pcl::PointCloud<pcl::PointXYZRGBA>& cloud)>& each) {
+void playOpenNI2(const std::string& source, const OpenNI2FrameCallback& each) {
   using Cloud = pcl::PointCloud<pcl::PointXYZRGBA>;
   const std::string name = source.empty() ? "openni2:" : source;
   const bool file = !source.empty() && std::filesystem::exists(source);
@@ -243,9 +241,34 @@ void playOpenNI2(const std::string& source,
       throw Error(name + ": no OpenNI2 device is attached (connect a Kinect-class sensor, or " +
                   "give an .oni recording)");
   }
-  std::unique_ptr<pcl::io::OpenNI2Grabber> grabber;
+  // What the grabber's threads hand over. The callbacks share it, so a callback still under way
+  // when playOpenNI2 returns finds it alive.
+  struct Handover {
+    std::mutex mutex;
+    std::condition_variable arrived;
+    std::map<std::uint32_t, pcl::PointCloud<pcl::PointXYZ>::Ptr> depths;
+    std::map<std::uint32_t, std::vector<unsigned char>> colours;
+    std::uint32_t next = 0;
+    bool open = true;  // false once the frames are no longer wanted
+    bool file = false;
+    // A recording is played in a loop by the OniFile driver and may skip a frame on a pass, so
+    // frames are kept by id, at most kAhead ahead of the next one to hand out; a frame missed
+    // or dropped comes again on the next pass. Live frames are handed out as they come.
+    bool wanted(std::uint32_t id, std::size_t held) const {
+      constexpr std::uint32_t kAhead = 16;
+      return open && (file ? id >= next && id < next + kAhead : held < kAhead);
+    }
+  };
+  auto handover = std::make_shared<Handover>();
+  handover->file = file;
+  handover->next = file ? 1 : 0;  // recorded frame ids run from 1
+  // The grabber is stopped at the end but never destroyed: destroying PCL's OpenNI2Grabber
+  // after playing a recording aborts now and then inside OpenNI2Device::shutdown (a double free
+  // in libOpenNI2 while the OniFile player thread runs, about one run in twenty here). A stopped
+  // player idles (it reads nothing while no stream is started); the few kilobytes are kept.
+  pcl::io::OpenNI2Grabber* grabber = nullptr;
   try {
-    grabber = std::make_unique<pcl::io::OpenNI2Grabber>(source);
+    grabber = new pcl::io::OpenNI2Grabber(source);
   } catch (const pcl::IOException& error) {
     const std::string what = error.detailedMessage();
     if (!file && what.find("No devices connected") != std::string::npos)
@@ -253,45 +276,47 @@ void playOpenNI2(const std::string& source,
                   "give an .oni recording)");
     throw Error(name + ": OpenNI2 cannot open it: " + what);
   }
-  // Recordings: the number of frames is known; live devices run until `each` says stop.
+  struct StopAtExit {
+    pcl::io::OpenNI2Grabber* grabber;
+    std::shared_ptr<Handover> handover;
+    ~StopAtExit() {
+      {
+        std::lock_guard<std::mutex> lock(handover->mutex);
+        handover->open = false;
+      }
+      try {
+        grabber->stop();
+      } catch (const pcl::PCLException&) {
+        // Stopping is best effort: the frames are no longer read anyway.
+      }
+    }
+  } stop_at_exit{grabber, handover};
   const auto device = grabber->getDevice();
   const std::size_t expected = file ? std::size_t(std::max(0, device->getDepthFrameCount())) : 0;
   const bool colour = device->hasColorSensor();
   // The points from PCL's depth conversion and the colours from the image stream, paired by
   // frame id (PCL's own RGB-D synchroniser holds the last pair of a recording back for good).
-  // A recording is played in a loop by the OniFile driver and may skip a frame on a pass, so
-  // frames are kept by id, at most kAhead ahead of the next one to hand out; a frame missed or
-  // dropped comes again on the next pass. Images are copied at once: their buffers are
-  // OpenNI's. Live frames are handed out in the order they come.
+  // Images are copied at once: their buffers are OpenNI's.
   using Image = pcl::io::openni2::Image;
-  constexpr std::uint32_t kAhead = 16;
-  std::mutex mutex;
-  std::condition_variable arrived;
-  std::map<std::uint32_t, pcl::PointCloud<pcl::PointXYZ>::Ptr> depths;
-  std::map<std::uint32_t, std::vector<unsigned char>> colours;
-  std::uint32_t next = file ? 1 : 0;  // recorded frame ids run from 1
-  auto wanted = [&](std::uint32_t id, std::size_t held) {
-    return file ? id >= next && id < next + kAhead : held < kAhead;
-  };
   std::function<void(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr&)> on_depth =
-      [&](const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud) {
-        std::lock_guard<std::mutex> lock(mutex);
+      [handover](const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud) {
+        std::lock_guard<std::mutex> lock(handover->mutex);
         const std::uint32_t id = cloud->header.seq;
-        if (!wanted(id, depths.size()) || depths.count(id)) return;
-        depths[id] = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>(*cloud);
-        arrived.notify_all();
+        if (!handover->wanted(id, handover->depths.size()) || handover->depths.count(id)) return;
+        handover->depths[id] = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>(*cloud);
+        handover->arrived.notify_all();
       };
-  std::function<void(const Image::Ptr&)> on_image = [&](const Image::Ptr& image) {
+  std::function<void(const Image::Ptr&)> on_image = [handover](const Image::Ptr& image) {
     const std::uint32_t id = image->getFrameID();
     {
-      std::lock_guard<std::mutex> lock(mutex);
-      if (!wanted(id, colours.size()) || colours.count(id)) return;
+      std::lock_guard<std::mutex> lock(handover->mutex);
+      if (!handover->wanted(id, handover->colours.size()) || handover->colours.count(id)) return;
     }
     std::vector<unsigned char> rgb(std::size_t(3) * image->getWidth() * image->getHeight());
     image->fillRGB(image->getWidth(), image->getHeight(), rgb.data());
-    std::lock_guard<std::mutex> lock(mutex);
-    colours[id] = std::move(rgb);
-    arrived.notify_all();
+    std::lock_guard<std::mutex> lock(handover->mutex);
+    handover->colours[id] = std::move(rgb);
+    handover->arrived.notify_all();
   };
   try {
     grabber->registerCallback(on_depth);
@@ -308,21 +333,22 @@ void playOpenNI2(const std::string& source,
     pcl::PointCloud<pcl::PointXYZ>::Ptr depth;
     std::vector<unsigned char> rgb;
     {
-      std::unique_lock<std::mutex> lock(mutex);
-      auto ready = [&] { return file ? depths.count(next) > 0 : !depths.empty(); };
-      if (!arrived.wait_for(lock, timeout, ready)) {
+      Handover& h = *handover;
+      std::unique_lock<std::mutex> lock(h.mutex);
+      auto ready = [&] { return file ? h.depths.count(h.next) > 0 : !h.depths.empty(); };
+      if (!h.arrived.wait_for(lock, timeout, ready)) {
         timed_out = true;  // the stream has ended
         break;
       }
-      const auto first = file ? depths.find(next) : depths.begin();
+      const auto first = file ? h.depths.find(h.next) : h.depths.begin();
       const std::uint32_t id = first->first;
       depth = first->second;
       if (colour)
-        arrived.wait_for(lock, std::chrono::seconds(1), [&] { return colours.count(id); });
-      if (colours.count(id)) rgb = std::move(colours[id]);
-      depths.erase(depths.begin(), depths.upper_bound(id));
-      colours.erase(colours.begin(), colours.upper_bound(id));
-      next = id + 1;
+        h.arrived.wait_for(lock, std::chrono::seconds(1), [&] { return h.colours.count(id); });
+      if (h.colours.count(id)) rgb = std::move(h.colours[id]);
+      h.depths.erase(h.depths.begin(), h.depths.upper_bound(id));
+      h.colours.erase(h.colours.begin(), h.colours.upper_bound(id));
+      h.next = id + 1;
     }
     Cloud cloud;
     pcl::copyPointCloud(*depth, cloud);
@@ -333,11 +359,14 @@ void playOpenNI2(const std::string& source,
       p.r = coloured ? rgb[3 * i] : 0, p.g = coloured ? rgb[3 * i + 1] : 0;
       p.b = coloured ? rgb[3 * i + 2] : 0;
     }
-    if (!each(frame++, cloud)) break;
+    PinholeCamera camera;
+    camera.width = int(cloud.width), camera.height = int(cloud.height);
+    camera.fx = camera.fy = device->getDepthFocalLength();
+    camera.cx = (camera.width - 1) / 2.0, camera.cy = (camera.height - 1) / 2.0;
+    if (!each(frame++, cloud, camera)) break;
   }
   if (timed_out && file && frame > 0)
     std::cerr << name << ": OpenNI2 delivered " << frame << " of " << expected << " frames\n";
-  grabber->stop();
   if (frame == 0) throw Error(name + ": OpenNI2 delivered no frame");
 }
 

@@ -31,12 +31,15 @@ void writeOniRecording(const std::string& path, const std::vector<DepthColourFra
 
 /// Plays an .oni recording (`source` a file path) or a live OpenNI2 device (`source` empty:
 /// the first device; or a device URI) through pcl::io::OpenNI2Grabber and hands each organized
-/// XYZRGBA cloud, in the camera's coordinates, to `each` with its frame number (from 0), until
-/// the recording ends or `each` returns false. Recordings are played at their own speed and
-/// buffered, so no frame is dropped. Throws grabcut3d::Error naming the source when it cannot be
-/// opened ("no OpenNI2 device is attached" for a live source without one).
-void playOpenNI2(const std::string& source,
-                 const std::function<bool(std::size_t frame,
-                                          const pcl::PointCloud<pcl::PointXYZRGBA>& cloud)>& each);
+/// XYZRGBA cloud, in the camera's coordinates, to `each` with its frame number (from 0) and the
+/// camera PCL back-projected it with (the device's depth focal length, from its field of view;
+/// principal point at the image centre), until the recording ends or `each` returns false.
+/// Frames are handed out in order and none is dropped (recordings loop in the driver, so a frame
+/// missed on one pass is taken on the next). Throws grabcut3d::Error naming the source when it
+/// cannot be opened ("no OpenNI2 device is attached" for a live source without one).
+using OpenNI2FrameCallback =
+    std::function<bool(std::size_t frame, const pcl::PointCloud<pcl::PointXYZRGBA>& cloud,
+                       const PinholeCamera& camera)>;
+void playOpenNI2(const std::string& source, const OpenNI2FrameCallback& each);
 
 }  // namespace grabcut3d
