@@ -19,4 +19,4 @@ export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:halt_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 cd "$build"
 ctest --output-on-failure -j "${GRABCUT3D_JOBS:-2}" \
-  -R '^(MeshGraph|BoxPrompt|EdgeWeights|DataTerm|Segmentation|MaxFlowTest|GrabCut3DMesh|Generated|PromptIo|LabelsIo|AtomicWrite|MeshIo|SyntheticScene|BinaryScores|ConsistencyError|ContingencyTable|CutDiscrepancy|HammingDistance|LabelTransfer|NormalizedProbabilisticRandIndex|ProbabilisticRandIndex|RandIndex|SegmentationComparison|CloudGraph|FrameCamera|OrganizedMesh\.Unorganized|OniRecording|GrabCut3DCloud\.Missing|cli$|bad_inputs|fuzz_smoke)'
+  -R '^(MeshGraph|BoxPrompt|BoxRegion|PlyReader|ComponentFilter|Visibility|EdgeWeights|DataTerm|Segmentation|MaxFlowTest|GrabCut3DMesh|Generated|PromptIo|LabelsIo|AtomicWrite|MeshIo|SyntheticScene|BinaryScores|ConsistencyError|ContingencyTable|CutDiscrepancy|HammingDistance|LabelTransfer|NormalizedProbabilisticRandIndex|ProbabilisticRandIndex|RandIndex|SegmentationComparison|CloudGraph|FrameCamera|OrganizedMesh\.Unorganized|OniRecording|GrabCut3DCloud\.Missing|cli$|bad_inputs|fuzz_smoke)'
