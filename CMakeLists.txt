@@ -18,11 +18,16 @@ if(GRABCUT3D_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
                       -fno-omit-frame-pointer -O1 -g)
   add_link_options(-fsanitize=address,undefined)
+  # Under ASan, Eigen switches to its own aligned allocator; the system PCL is built without it,
+  # so a point cloud allocated in our code and freed in PCL's (or the other way) is a bad-free.
+  # Keep the system malloc, as PCL does (16-byte aligned on x86-64).
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 option(GRABCUT3D_FUZZ "Build the fuzz targets with libFuzzer (needs clang)" OFF)
 if(GRABCUT3D_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -g)
   add_link_options(-fsanitize=address,undefined)
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)  # as for GRABCUT3D_SANITIZE
 endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
