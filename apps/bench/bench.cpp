@@ -212,7 +212,8 @@ int main(int argc, char** argv) try {
   int repeat = 3, big_repeat = 1, seed = 1;
   std::int64_t small_box_faces = 20000;
   double big_from = 3e6;
-  bool quick = false, no_baseline = false, no_flow = false, no_plot = false, no_touch = false;
+  bool quick = false, no_baseline = false, no_flow = false, no_plot = false, no_touch = false,
+       fixed_mmap_threshold = false;
   po::options_description options(
       "usage: grabcut3d_bench [--sizes LIST | --quick] [--repeat N] [--big-repeat N] "
       "[--out DIR]\n\nScenes from the synthetic generator (object 1's tight and loose boxes); "
@@ -238,6 +239,9 @@ int main(int argc, char** argv) try {
       "no-baseline", po::bool_switch(&no_baseline), "skip the baseline pipeline")(
       "no-flow", po::bool_switch(&no_flow), "skip the max-flow comparison")(
       "no-plot", po::bool_switch(&no_plot), "do not draw the plot")(
+      "fixed-mmap-threshold", po::bool_switch(&fixed_mmap_threshold),
+      "fix glibc's mmap threshold at 256 KiB (every large block a fresh mapping, never reused) "
+      "instead of glibc's default dynamic one, which a user's process has")(
       "no-touch", po::bool_switch(&no_touch),
       "do not touch the mesh's pages in each child before the timer (then every run also pays "
       "the first access of a forked process to each inherited page)")(
@@ -273,7 +277,7 @@ int main(int argc, char** argv) try {
   }
 
   const std::vector<Size> sizes = parseSizes(quick ? "10k,100k,362k" : sizes_text);
-  configureAllocator();
+  if (fixed_mmap_threshold) configureAllocator();
   const bool peak_ok = peakResetWorks();
   std::cerr << "peak-RSS reset via /proc/self/clear_refs: " << (peak_ok ? "works" : "NOT working")
             << "\n";
@@ -288,6 +292,7 @@ int main(int argc, char** argv) try {
     return command;
   }();
   machine["input"] = input;
+  machine["fixed_mmap_threshold"] = fixed_mmap_threshold;
   machine["input_pages_touched_before_timing"] = !no_touch;
 
   const Parameters parameters;  // the defaults: keep_largest_component on, for both pipelines
@@ -380,6 +385,7 @@ int main(int argc, char** argv) try {
             prepare_child);
         record.ours_total.push_back(run.payload.get<double>());
         record.ours_cpu.push_back(run.cpu_seconds);
+        record.ours_faults.push_back(double(run.page_faults));
         record.ours_stages.push_back(run.payload.getStages());
         record.iterations = run.payload.get<int>();
         record.converged = run.payload.get<std::uint8_t>();
@@ -403,6 +409,7 @@ int main(int argc, char** argv) try {
             prepare_child);
         record.baseline_total.push_back(base.payload.get<double>());
         record.baseline_cpu.push_back(base.cpu_seconds);
+        record.baseline_faults.push_back(double(base.page_faults));
         record.baseline_stages.push_back(base.payload.getStages());
         record.baseline_iterations = base.payload.get<int>();
         record.baseline_converged = base.payload.get<std::uint8_t>();
@@ -433,7 +440,7 @@ int main(int argc, char** argv) try {
         record.has_flow = true;
         const double reference = record.flow.solvers.front().flow;
         if (!no_baseline && std::abs(record.baseline_first_flow - reference) >
-                                1e-9 * std::max(1.0, std::abs(reference))) {
+                                1e-6 * std::max(1.0, std::abs(reference))) {
           std::cerr << "WARNING: the baseline's first flow " << record.baseline_first_flow
                     << " differs from the network's " << reference << "\n";
           all_consistent = false;

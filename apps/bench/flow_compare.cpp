@@ -90,6 +90,16 @@ std::vector<std::uint8_t> sides(const FlowNetworkData& network, MaxFlow& flow) {
 
 }  // namespace
 
+double cutCapacity(const FlowNetworkData& network, const std::vector<std::uint8_t>& source_side) {
+  double cut = 0.0;
+  for (int v = 0; v < network.nodes; ++v)
+    cut += source_side[v] ? network.sink[v] : network.source[v];
+  for (std::size_t e = 0; e < network.tail.size(); ++e) {
+    if (source_side[network.tail[e]] != source_side[network.head[e]]) cut += network.capacity[e];
+  }
+  return cut;
+}
+
 FlowComparison compareMaxFlow(const FlowNetworkData& network, int repeat, int slow_repeat) {
   FlowComparison comparison;
   comparison.nodes = network.nodes;
@@ -118,8 +128,10 @@ FlowComparison compareMaxFlow(const FlowNetworkData& network, int repeat, int sl
     flow->solve();
     reference = sides(network, *flow);
   }
+  const double reference_cut = cutCapacity(network, reference);
   comparison.solvers.push_back(
       time("ours", repeat, network.nodes, build_ours(false), solve_ours, side_ours));
+  comparison.solvers.back().cut = reference_cut;
   comparison.solvers.push_back(
       time("ours_warm", repeat, network.nodes, build_ours(true), solve_ours, side_ours));
   {
@@ -128,6 +140,7 @@ FlowComparison compareMaxFlow(const FlowNetworkData& network, int repeat, int sl
     labels = sides(network, *flow);
     for (int v = 0; v < network.nodes; ++v)
       comparison.solvers.back().differing_from_ours += labels[v] != reference[v];
+    comparison.solvers.back().cut = cutCapacity(network, labels);
   }
 
   std::vector<std::uint8_t> boost_labels(network.nodes), pcl_labels(network.nodes);
@@ -148,6 +161,7 @@ FlowComparison compareMaxFlow(const FlowNetworkData& network, int repeat, int sl
       }));
   for (int v = 0; v < network.nodes; ++v)
     comparison.solvers.back().differing_from_ours += boost_labels[v] != reference[v];
+  comparison.solvers.back().cut = cutCapacity(network, boost_labels);
 
   using PclBK = pcl::segmentation::grabcut::BoykovKolmogorov;
   comparison.solvers.push_back(time(
@@ -170,17 +184,29 @@ FlowComparison compareMaxFlow(const FlowNetworkData& network, int repeat, int sl
       }));
   for (int v = 0; v < network.nodes; ++v)
     comparison.solvers.back().differing_from_ours += pcl_labels[v] != reference[v];
+  comparison.solvers.back().cut = cutCapacity(network, pcl_labels);
 
+  auto relative = [](double a, double b) {
+    return std::abs(a - b) / std::max(std::max(std::abs(a), std::abs(b)), 1e-300);
+  };
   const double reference_flow = comparison.solvers.front().flow;
+  double worst_flow_to_cut = 0.0;
   for (const SolverRuns& runs : comparison.solvers) {
-    const double relative =
-        std::abs(runs.flow - reference_flow) / std::max(std::abs(reference_flow), 1e-300);
     comparison.max_relative_flow_difference =
-        std::max(comparison.max_relative_flow_difference, relative);
+        std::max(comparison.max_relative_flow_difference, relative(runs.flow, reference_flow));
+    comparison.max_relative_cut_difference =
+        std::max(comparison.max_relative_cut_difference, relative(runs.cut, reference_cut));
+    worst_flow_to_cut = std::max(worst_flow_to_cut, relative(runs.flow, runs.cut));
   }
-  if (!(comparison.max_relative_flow_difference <= 1e-9)) {
-    throw std::runtime_error("max-flow: the solvers disagree on the flow value (relative " +
-                             std::to_string(comparison.max_relative_flow_difference) + ")");
+  if (!(comparison.max_relative_cut_difference <= 1e-9)) {
+    throw std::runtime_error("max-flow: the solvers' cuts differ in capacity (relative " +
+                             std::to_string(comparison.max_relative_cut_difference) +
+                             "): one of them is not a minimum cut");
+  }
+  if (!(worst_flow_to_cut <= 1e-6)) {
+    throw std::runtime_error("max-flow: a solver's flow value is " +
+                             std::to_string(worst_flow_to_cut) +
+                             " (relative) off the capacity of its own cut");
   }
   return comparison;
 }

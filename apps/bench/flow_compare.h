@@ -35,18 +35,28 @@ struct SolverRuns {
   double flow = 0.0;
   std::int64_t source_side = 0;          ///< nodes on the source side
   std::int64_t differing_from_ours = 0;  ///< nodes whose side differs from ours (no warm start)
+  double cut = 0.0;  ///< capacity of the cut its labels give (cutCapacity), summed alike for all
 };
 
 struct FlowComparison {
   int nodes = 0;
   std::int64_t edges = 0;
-  std::vector<SolverRuns> solvers;  ///< ours, ours_warm, boost_bk, pcl_bk
-  double max_relative_flow_difference = 0.0;
+  std::vector<SolverRuns> solvers;            ///< ours, ours_warm, boost_bk, pcl_bk
+  double max_relative_flow_difference = 0.0;  ///< between the solvers' own flow values
+  double max_relative_cut_difference = 0.0;   ///< between their cuts' capacities
 };
 
+/// Capacity of the s-t cut that `source_side` (1 per node on the source side) gives: the source
+/// arcs into the sink side, the sink arcs of the source side, and the links between the sides,
+/// summed in one fixed order, so equal cuts give equal sums to the last bit.
+double cutCapacity(const FlowNetworkData& network, const std::vector<std::uint8_t>& source_side);
+
 /// Builds and solves the network `repeat` times with each solver (fewer for `slow_repeat` for
-/// Boost and PCL), timing the construction and the solve separately. Throws when the flow
-/// values differ by more than 1e-9 relative.
+/// Boost and PCL), timing the construction and the solve separately. Throws when the solvers'
+/// cuts are not all minimum: their capacities must agree to 1e-9 relative (different minimum
+/// cuts differ only by rounding), and each solver's own flow value must equal its cut to 1e-6
+/// relative (a flow value is a sum of many augmentations, each rounded against residuals:
+/// measured up to 5e-9 apart between solvers on these graphs).
 FlowComparison compareMaxFlow(const FlowNetworkData& network, int repeat, int slow_repeat);
 
 }  // namespace grabcut3d::bench

@@ -67,6 +67,12 @@ double cpuSeconds() {
          1e-6 * double(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
 }
 
+std::int64_t minorFaults() {
+  rusage usage{};
+  ::getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_minflt;
+}
+
 bool resetPeak() {
   const int fd = ::open("/proc/self/clear_refs", O_WRONLY);
   if (fd < 0) return false;
@@ -137,14 +143,17 @@ ChildRun runInChild(const std::function<void(Buffer&)>& work,
       if (!resetPeak()) throw std::runtime_error("cannot write /proc/self/clear_refs");
       const std::int64_t before = statusBytes("VmRSS");
       Buffer payload;
+      const std::int64_t faults_start = minorFaults();
       const double cpu_start = cpuSeconds();
       work(payload);
       const double cpu = cpuSeconds() - cpu_start;
+      const std::int64_t faults = minorFaults() - faults_start;
       const std::int64_t peak = statusBytes("VmHWM");
       out.put<std::uint8_t>(1);
       out.put<std::int64_t>(before);
       out.put<std::int64_t>(peak - before);
       out.put<double>(cpu);
+      out.put<std::int64_t>(faults);
       out.bytes() += payload.bytes();
     } catch (const std::exception& error) {
       out = Buffer();
@@ -178,6 +187,7 @@ ChildRun runInChild(const std::function<void(Buffer&)>& work,
   run.rss_before = run.payload.get<std::int64_t>();
   run.peak_working = run.payload.get<std::int64_t>();
   run.cpu_seconds = run.payload.get<double>();
+  run.page_faults = run.payload.get<std::int64_t>();
   return run;
 }
 

@@ -68,6 +68,7 @@ struct ChildRun {
   std::int64_t rss_before = 0;    ///< bytes resident in the child when the work started
   std::int64_t peak_working = 0;  ///< VmHWM after the work minus rss_before, bytes
   double cpu_seconds = 0.0;       ///< user + system CPU time of the work (getrusage)
+  std::int64_t page_faults = 0;   ///< minor page faults during the work (first touches, COW)
 };
 
 /// Runs `work` in a forked child process and returns what it wrote, with its peak working
@@ -90,6 +91,10 @@ void touchPages(const void* data, std::size_t bytes);
 void releaseFreeMemory();
 
 /// Fixes glibc's mmap threshold (large blocks are mapped and unmapped, never kept in the heap).
+/// Not the default: with glibc's dynamic threshold, as in any process, a large block freed once
+/// raises the threshold and later blocks of its size are served from the heap, pages already
+/// touched; the children still start from a trimmed heap (releaseFreeMemory), so the working
+/// memory they report stays their own.
 void configureAllocator();
 
 /// True when /proc/self/clear_refs resets VmHWM on this kernel (checked once at start).

@@ -149,6 +149,8 @@ nlohmann::json toJson(const std::vector<CaseRecord>& records, const nlohmann::js
     j["ours_cpu_seconds"] = ours_cpu.min;
     j["baseline_cpu_seconds"] = base_cpu.min;
     j["cpu_ratio"] = base_cpu.min > 0 ? ours_cpu.min / base_cpu.min : 0.0;
+    j["ours_page_faults"] = summarise(r.ours_faults).min;
+    j["baseline_page_faults"] = summarise(r.baseline_faults).min;
     j["repetitions"] = r.ours_total.size();
     j["baseline_repetitions"] = r.baseline_total.size();
     nlohmann::json ours_stages, base_stages, ratios;
@@ -179,6 +181,7 @@ nlohmann::json toJson(const std::vector<CaseRecord>& records, const nlohmann::js
       f["nodes"] = r.flow.nodes;
       f["edges"] = r.flow.edges;
       f["max_relative_flow_difference"] = r.flow.max_relative_flow_difference;
+      f["max_relative_cut_difference"] = r.flow.max_relative_cut_difference;
       f["baseline_first_iteration_flow"] = r.baseline_first_flow;
       for (const SolverRuns& runs : r.flow.solvers) {
         f["solvers"][runs.name] = {{"build_seconds", summaryJson(summarise(runs.build_seconds))},
@@ -215,10 +218,11 @@ std::string toMarkdown(const std::vector<CaseRecord>& records, const nlohmann::j
 
   md << "### End to end\n\n";
   md << "| faces | box | in box | object | iterations ours / baseline | ours ms | baseline ms | "
-        "ours / baseline | CPU ms ours / baseline | labels differing (IoU) | working memory B/face "
+        "ours / baseline | CPU ms ours / baseline | page faults ours / baseline | labels differing "
+        "(IoU) | working memory B/face "
         "ours "
         "/ baseline |\n";
-  md << "| ---: | --- | ---: | ---: | :---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+  md << "| ---: | --- | ---: | ---: | :---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
   for (const CaseRecord& r : records) {
     const Summary o = summarise(r.ours_total), b = summarise(r.baseline_total);
     std::ostringstream iou;
@@ -229,13 +233,17 @@ std::string toMarkdown(const std::vector<CaseRecord>& records, const nlohmann::j
        << ms(o.median) << ") | " << ms(b.min) << " (" << ms(b.median) << ") | "
        << ratio(o.min, b.min) << " (" << times(b.min, o.min) << " faster) | "
        << ms(summarise(r.ours_cpu).min) << " / " << ms(summarise(r.baseline_cpu).min) << " | "
-       << r.label_differences << " (" << iou.str() << ") | " << std::fixed << std::setprecision(0)
+       << withCommas(std::int64_t(summarise(r.ours_faults).min)) << " / "
+       << withCommas(std::int64_t(summarise(r.baseline_faults).min)) << " | " << r.label_differences
+       << " (" << iou.str() << ") | " << std::fixed << std::setprecision(0)
        << double(r.ours_peak) / double(r.faces) << " / "
        << double(r.baseline_peak) / double(r.faces) << " |\n";
   }
   md << "\n`*`: stopped by the iteration cap (max_iterations) rather than by unchanged labels. "
         "CPU ms: user + system CPU time of the measuring process (minimum), which waiting for a "
-        "busy CPU does not inflate.\n\n";
+        "busy CPU does not inflate. Page faults: minor faults of the measuring process "
+        "(minimum): each first touch of a freshly allocated page (or a write to a page shared with "
+        "the parent) costs a trap, which on this VM is the largest single cost of a small box.\n\n";
 
   md << "### Per stage (ms, minimum over repetitions; ratio = ours / baseline)\n\n";
   md << "| faces | box | |";
@@ -288,8 +296,10 @@ std::string toMarkdown(const std::vector<CaseRecord>& records, const nlohmann::j
        << w->differing_from_ours << ", " << b->differing_from_ours << ", " << p->differing_from_ours
        << " |\n";
   }
-  md << "\nAll four solvers give the same flow value (checked to 1e-9 relative; it also equals the "
-        "baseline pipeline's first Boost solve).\n";
+  md << "\nAll four solvers find a minimum cut: their cuts' capacities, summed alike, agree to "
+        "1e-9 relative, and each solver's own flow value equals its cut to 1e-6 relative (flow "
+        "values are sums of many rounded augmentations; they differ by up to a few 1e-9 between "
+        "solvers). The baseline pipeline's first Boost solve gives the same flow to 1e-6.\n";
   return md.str();
 }
 
