@@ -8,6 +8,7 @@ grabcut3d_add_module(core
     src/data_term.cpp
     src/edge_weights.cpp
     src/grabcut3d_mesh.cpp
+    src/large_page_allocator.cpp
     src/max_flow.cpp
     src/mesh_conversion.cpp
     src/mesh_graph.cpp

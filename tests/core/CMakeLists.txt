@@ -8,6 +8,7 @@ grabcut3d_add_test(test_core
     test_edge_weights.cpp
     test_grabcut3d_mesh.cpp
     test_io.cpp
+    test_large_page_allocator.cpp
     test_max_flow.cpp
     test_mesh_graph.cpp
     test_ply_reader.cpp

@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include "grabcut3d/error.h"
+#include "grabcut3d/large_page_allocator.h"
 #include "mesh_errors.h"
 #include "polygon_geometry.h"
 
@@ -167,7 +168,7 @@ SurfaceGraph buildFaceGraph(const MeshArrays& mesh, const std::vector<std::int32
   // Counting sort of polygon sides by their smaller vertex (renumbered densely over the faces'
   // vertices): sides sharing both vertices then sit together in a short bucket, which beats a
   // global sort and a hash map.
-  std::vector<std::int32_t> local_vertex(mesh.points.size(), -1);
+  detail::LargeArray<std::int32_t> local_vertex(mesh.points.size(), -1);
   std::int32_t num_points = 0;
   for (std::int32_t f : faces) {
     for (std::int64_t k = mesh.face_offsets[f]; k < mesh.face_offsets[f + 1]; ++k) {
@@ -175,7 +176,7 @@ SurfaceGraph buildFaceGraph(const MeshArrays& mesh, const std::vector<std::int32
       if (local < 0) local = num_points++;
     }
   }
-  std::vector<std::int64_t> bucket(static_cast<std::size_t>(num_points) + 1, 0);
+  detail::LargeArray<std::int64_t> bucket(static_cast<std::size_t>(num_points) + 1, 0);
   auto for_each_side = [&](auto&& visit) {
     for (std::int32_t node = 0; node < num_faces; ++node) {
       const std::int32_t f = faces[node];
@@ -190,15 +191,15 @@ SurfaceGraph buildFaceGraph(const MeshArrays& mesh, const std::vector<std::int32
   for_each_side(
       [&](std::int32_t a, std::int32_t b, std::int32_t) { ++bucket[std::min(a, b) + 1]; });
   for (std::int32_t v = 0; v < num_points; ++v) bucket[v + 1] += bucket[v];
-  std::vector<HalfEdge> sides(static_cast<std::size_t>(bucket.back()));
+  detail::LargeArray<HalfEdge> sides(static_cast<std::size_t>(bucket.back()));
   {
-    std::vector<std::int64_t> fill(bucket.begin(), bucket.end() - 1);
+    detail::LargeArray<std::int64_t> fill(bucket.begin(), bucket.end() - 1);
     for_each_side([&](std::int32_t a, std::int32_t b, std::int32_t node) {
       sides[fill[std::min(a, b)]++] = HalfEdge{std::max(a, b), node, a < b};
     });
   }
   // Midpoints need the original vertices of the local numbering.
-  std::vector<std::int32_t> global_vertex(num_points);
+  detail::LargeArray<std::int32_t> global_vertex(num_points);
   for (std::size_t v = 0; v < local_vertex.size(); ++v) {
     if (local_vertex[v] >= 0) global_vertex[local_vertex[v]] = static_cast<std::int32_t>(v);
   }
@@ -206,7 +207,7 @@ SurfaceGraph buildFaceGraph(const MeshArrays& mesh, const std::vector<std::int32
 
   // Buckets hold a vertex's few sides: an insertion sort, stable so faces stay in order. Then
   // visit(v, group, group_end) for each edge: the sides of v sharing their other vertex.
-  using SideIterator = std::vector<HalfEdge>::iterator;
+  using SideIterator = detail::LargeArray<HalfEdge>::iterator;
   auto for_each_edge = [&](auto&& visit) {
     for (std::int32_t v = 0; v < num_points; ++v) {
       const auto first = sides.begin() + bucket[v], last = sides.begin() + bucket[v + 1];
@@ -233,7 +234,7 @@ SurfaceGraph buildFaceGraph(const MeshArrays& mesh, const std::vector<std::int32
   offsets.assign(static_cast<std::size_t>(num_faces) + 1, 0);
   // Manifold edges, with whether their two faces walk them the same way (a winding
   // disagreement), as a CSR of their own for the orientation walk below, filled alike.
-  std::vector<std::int64_t> m_offsets(static_cast<std::size_t>(num_faces) + 1, 0);
+  detail::LargeArray<std::int64_t> m_offsets(static_cast<std::size_t>(num_faces) + 1, 0);
   for_each_edge([&](std::int32_t, SideIterator group, SideIterator group_end) {
     const std::ptrdiff_t size = group_end - group;
     if (size == 1) ++stats.boundary_edges;
@@ -257,11 +258,11 @@ SurfaceGraph buildFaceGraph(const MeshArrays& mesh, const std::vector<std::int32
   }
   graph.neighbors.resize(static_cast<std::size_t>(offsets.back()));
   graph.geodesic.resize(static_cast<std::size_t>(offsets.back()));
-  std::vector<std::pair<std::int32_t, std::uint8_t>> m_links(
+  detail::LargeArray<std::pair<std::int32_t, std::uint8_t>> m_links(
       static_cast<std::size_t>(m_offsets.back()));
   {
-    std::vector<std::int64_t> fill(offsets.begin(), offsets.end() - 1);
-    std::vector<std::int64_t> m_fill(m_offsets.begin(), m_offsets.end() - 1);
+    detail::LargeArray<std::int64_t> fill(offsets.begin(), offsets.end() - 1);
+    detail::LargeArray<std::int64_t> m_fill(m_offsets.begin(), m_offsets.end() - 1);
     for_each_edge([&](std::int32_t v, SideIterator group, SideIterator group_end) {
       // In double before the sum: two floats near FLT_MAX add up to infinity (found by fuzzing).
       const Eigen::Vector3d midpoint =

@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "grabcut3d/large_page_allocator.h"
+
 namespace grabcut3d {
 
 /// Boykov–Kolmogorov max-flow on flat arrays. Node i's terminal capacities:
@@ -132,15 +134,16 @@ class MaxFlow {
   Capacity treeArcResidual(std::uint8_t tree, int child_arc) const;
 
   int num_nodes_ = 0;
-  std::vector<Edge> edges_;
-  std::vector<Capacity> source_cap_;
-  std::vector<Capacity> sink_cap_;
+  detail::LargeArray<Edge> edges_;
+  detail::LargeArray<Capacity> source_cap_;
+  detail::LargeArray<Capacity> sink_cap_;
 
-  std::vector<Node> nodes_;
-  std::vector<Arc> arcs_;
-  std::vector<Capacity> arc_cap_;        // original capacity of each CSR arc
-  std::vector<Capacity> terminal_flow_;  // net flow source→node→sink already routed, per node
-  std::vector<int> changed_;             // nodes whose terminal capacities changed since solve
+  detail::LargeArray<Node> nodes_;
+  detail::LargeArray<Arc> arcs_;
+  detail::LargeArray<Capacity> arc_cap_;  // original capacity of each CSR arc
+  detail::LargeArray<Capacity>
+      terminal_flow_;         // net flow source→node→sink already routed, per node
+  std::vector<int> changed_;  // nodes whose terminal capacities changed since solve
   std::vector<std::uint8_t> is_changed_;
   std::vector<int> orphans_;
   std::vector<int> warm_order_, warm_downhill_;
