@@ -10,6 +10,7 @@ grabcut3d_add_module(core
     src/grabcut3d_mesh.cpp
     src/large_page_allocator.cpp
     src/max_flow.cpp
+    src/memory_budget.cpp
     src/mesh_conversion.cpp
     src/mesh_graph.cpp
     src/mesh_io.cpp

@@ -10,6 +10,7 @@ grabcut3d_add_test(test_core
     test_io.cpp
     test_large_page_allocator.cpp
     test_max_flow.cpp
+    test_memory_budget.cpp
     test_mesh_graph.cpp
     test_ply_reader.cpp
     test_segmentation.cpp

@@ -7,6 +7,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include <vtkNew.h>
@@ -159,11 +160,19 @@ TEST(MeshIo, ReadsEveryFormatToTheSameGraph) {
   stl_writer->SetFileName(folder.file("s.stl").c_str());
   stl_writer->SetInputData(sphere->GetOutput());
   stl_writer->Write();
+  // Binary legacy VTK (5.1: OFFSETS and CONNECTIVITY arrays) and binary STL: their header
+  // checks seek past the data instead of reading it.
+  vtk_writer->SetFileName(folder.file("sb.vtk").c_str());
+  vtk_writer->SetFileTypeToBinary();
+  vtk_writer->Write();
+  stl_writer->SetFileName(folder.file("sb.stl").c_str());
+  stl_writer->SetFileTypeToBinary();
+  stl_writer->Write();
   vtkNew<vtkOBJWriter> obj_writer;
   obj_writer->SetFileName(folder.file("s.obj").c_str());
   obj_writer->SetInputData(sphere->GetOutput());
   obj_writer->Write();
-  for (const char* name : {"s.ply", "s.vtk", "s.vtp", "s.stl", "s.obj"}) {
+  for (const char* name : {"s.ply", "s.vtk", "sb.vtk", "s.vtp", "s.stl", "sb.stl", "s.obj"}) {
     const pcl::PolygonMesh loaded = loadMesh(folder.file(name));
     MeshTopologyReport report;
     const SurfaceGraph graph = buildFaceGraph(meshArraysFromPolygonMesh(loaded), &report);
@@ -195,6 +204,27 @@ TEST(MeshIo, BadFilesAreNamed) {
       << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
          "property float z\nend_header\n0 0 0\n1 0 0\n0 1 0\n";
   expectError(folder.file("points.ply"), "no faces");
+
+  // Binary files cut short: their headers promise more than the file holds.
+  vtkNew<vtkSphereSource> sphere;
+  sphere->Update();
+  vtkNew<vtkPolyDataWriter> vtk_writer;
+  vtk_writer->SetFileName(folder.file("whole.vtk").c_str());
+  vtk_writer->SetFileTypeToBinary();
+  vtk_writer->SetInputData(sphere->GetOutput());
+  vtk_writer->Write();
+  vtkNew<vtkSTLWriter> stl_writer;
+  stl_writer->SetFileName(folder.file("whole.stl").c_str());
+  stl_writer->SetFileTypeToBinary();
+  stl_writer->SetInputData(sphere->GetOutput());
+  stl_writer->Write();
+  for (const std::string name : {"whole.vtk", "whole.stl"}) {
+    std::ifstream in(folder.file(name), std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string cut = "cut" + name.substr(5);
+    std::ofstream(folder.file(cut), std::ios::binary) << bytes.substr(0, bytes.size() * 3 / 4);
+    expectError(folder.file(cut), "header");
+  }
 }
 
 }  // namespace

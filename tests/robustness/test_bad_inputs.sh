@@ -36,7 +36,12 @@ check() {
   fi
   if [ "$ok" -eq 1 ]; then passed=$((passed + 1)); else failed=$((failed + 1)); fi
 }
-faces_of() { sed -n 's/^element face \([0-9]*\)/\1/p' "$1" | head -n 1; }
+faces_of() {
+  case "$1" in
+    *.vtk) sed -n 's/^POLYGONS \([0-9]*\) .*/\1/p' "$1" | head -n 1 ;;
+    *) sed -n 's/^element face \([0-9]*\)/\1/p' "$1" | head -n 1 ;;
+  esac
+}
 
 # An ascii PLY: ply_file NAME VERTEX_LINES FACE_LINES (counts taken from the lines given).
 ply_file() {
@@ -148,6 +153,33 @@ check missing_file 2 "missing.ply: No such file" missing.ply top.json
 check path_through_file 2 "empty.ply/x.ply: Not a directory" empty.ply/x.ply top.json
 mkdir folder.ply
 check directory 2 "folder.ply: is a directory" folder.ply top.json
+# Legacy VTK and binary STL headers whose counts the file cannot hold: refused before VTK
+# allocates for them.
+vtk_square() {  # vtk_square NAME POINTS_LINE POLYGONS_LINE
+  printf '# vtk DataFile Version 4.2\nsquare\nASCII\nDATASET POLYDATA\n%s\n' "$2" > "$1"
+  printf '%s\n' "$square" >> "$1"
+  printf '%s\n3 0 1 2\n3 0 2 3\n' "$3" >> "$1"
+}
+vtk_square square.vtk "POINTS 4 float" "POLYGONS 2 8"
+check vtk_honest 0 "" square.vtk top.json
+vtk_square points_lie.vtk "POINTS 1000000000 float" "POLYGONS 2 8"
+check vtk_points_lie 2 "points_lie.vtk: the VTK header line 'POINTS 1000000000 float' needs at least" points_lie.vtk top.json
+vtk_square polygons_lie.vtk "POINTS 4 float" "POLYGONS 2 2000000000"
+check vtk_polygons_lie 2 "polygons_lie.vtk: the VTK header line 'POLYGONS 2 2000000000' needs at least" \
+  polygons_lie.vtk top.json
+{ head -c 80 /dev/zero; printf '\x40\x42\x0f\x00'; head -c 50 /dev/zero; } > short.stl
+check stl_count_lies 2 "short.stl: the binary STL header declares 1000000 triangles" short.stl top.json
+# Files that fit on the disk but not in the memory (GRABCUT3D_MEMORY_LIMIT stands in for a
+# small machine; the OBJ is sparse, it takes no disk space).
+truncate -s 8G big.obj
+GRABCUT3D_MEMORY_LIMIT=1073741824 check obj_beyond_memory 2 \
+  "big.obj: reading it needs at least 2048 MiB of memory, but only 1024 MiB are available" \
+  big.obj top.json
+rm -f big.obj
+GRABCUT3D_MEMORY_LIMIT=100000 check ply_beyond_memory 2 "scene.ply: reading it needs at least" \
+  "$source_dir/datasets/demo/scene.ply" "$prompt"
+GRABCUT3D_MEMORY_LIMIT=lots check memory_limit_malformed 2 \
+  "GRABCUT3D_MEMORY_LIMIT: expected a number of bytes, got 'lots'" square.vtk top.json
 ply_file square.ply "$square" "3 0 1 2
 3 0 2 3"
 
@@ -242,6 +274,14 @@ check_capture capture_empty_folder "empty_capture: no .pcd file in the folder" -
   --rect 0,0,3,2
 check_capture capture_frame_out_of_range "--frame 5: frame.pcd has 1 frame(s)" --input frame.pcd \
   --rect 0,0,3,2 --frame 5
+# A binary PCD header claiming a 40000 x 30000 frame over a few bytes.
+printf '# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 40000\nHEIGHT 30000\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 1200000000\nDATA binary\n' > lies.pcd
+head -c 144 /dev/zero >> lies.pcd
+check_capture capture_pcd_header_lies "lies.pcd: the PCD header declares 40000 x 30000 points" \
+  --input lies.pcd --rect 0,0,3,2
+GRABCUT3D_MEMORY_LIMIT=100 check_capture capture_beyond_memory \
+  "frame.pcd: reading it needs at least 528 bytes of memory, but only 100 bytes are available" \
+  --input frame.pcd --rect 0,0,3,2
 echo 'not a recording' > junk.oni
 check_capture capture_oni_missing "missing.oni: No such file" --input missing.oni --rect 0,0,3,2
 check_capture capture_oni_not_a_recording "junk.oni: OpenNI2 cannot open it" --input junk.oni \

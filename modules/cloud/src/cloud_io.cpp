@@ -9,6 +9,7 @@
 
 #include "grabcut3d/error.h"
 #include "grabcut3d/io.h"
+#include "grabcut3d/memory_budget.h"
 
 namespace grabcut3d {
 
@@ -19,12 +20,44 @@ bool hasField(const pcl::PCLPointCloud2& cloud, const std::string& name) {
                      [&](const pcl::PCLPointField& field) { return field.name == name; });
 }
 
+// The header's point count against the file size (binary: point_step bytes a point; ascii: two
+// characters a value) and against the memory, before PCL allocates for it: the blob and the
+// XYZRGBA frame made of it.
+void checkPcdHeader(const std::string& path, pcl::PCDReader& reader) {
+  pcl::PCLPointCloud2 header;
+  Eigen::Vector4f origin;
+  Eigen::Quaternionf orientation;
+  int version = 0, data_type = 0;
+  unsigned int data_index = 0;
+  if (reader.readHeader(path, header, origin, orientation, version, data_type, data_index) != 0)
+    throw Error(path + ": not a readable PCD file (bad header)");
+  const double points = double(header.width) * double(header.height);
+  std::size_t values = 0;
+  for (const pcl::PCLPointField& field : header.fields)
+    values += std::max<std::uint32_t>(field.count, 1);
+  std::error_code error;
+  const double file_bytes = double(std::filesystem::file_size(path, error));
+  const double needed = double(data_index) + (data_type == 1   ? points * double(header.point_step)
+                                              : data_type == 0 ? points * double(values) * 2.0 - 1.0
+                                                               : 0.0);
+  if (!error && points > 0 && needed > file_bytes) {
+    throw Error(path + ": the PCD header declares " + std::to_string(header.width) + " x " +
+                std::to_string(header.height) + " points, which need at least " +
+                std::to_string(static_cast<long long>(needed)) + " bytes, but the file has " +
+                std::to_string(static_cast<long long>(file_bytes)) +
+                " (truncated, or the header lies about its counts)");
+  }
+  requireMemory(path + ": reading it",
+                points * (double(header.point_step) + sizeof(pcl::PointXYZRGBA)));
+}
+
 }  // namespace
 
 pcl::PointCloud<pcl::PointXYZRGBA> loadOrganizedPCD(const std::string& path) {
   requireReadableFile(path);
   pcl::PCLPointCloud2 blob;
   pcl::PCDReader reader;
+  checkPcdHeader(path, reader);
   if (reader.read(path, blob) != 0) throw Error(path + ": not a readable PCD file");
   if (!hasField(blob, "x") || !hasField(blob, "y") || !hasField(blob, "z"))
     throw Error(path + ": the PCD has no x, y, z fields");

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -23,6 +24,7 @@
 #include <vtkXMLPolyDataReader.h>
 
 #include "grabcut3d/error.h"
+#include "grabcut3d/memory_budget.h"
 #include "grabcut3d/ply_reader.h"
 
 namespace grabcut3d {
@@ -79,7 +81,9 @@ vtkSmartPointer<vtkPolyData> readWithVtk(const std::string& path) {
 // for them: a header claiming two billion faces in a few bytes must fail with a message, not
 // exhaust the memory. Each element needs at least one byte per property in binary files, and
 // one character and a separator per property in ascii ones.
-void checkPlyHeaderAgainstSize(const std::string& path) {
+// Returns the lower bound of the memory the mesh takes once read: 12 bytes per vertex (x, y, z as
+// floats) and 48 per face (a pcl::Vertices of three indices and its heap block).
+double checkPlyHeaderAgainstSize(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::string line, format;
   std::vector<std::pair<std::string, double>> elements;  // name, count
@@ -109,7 +113,7 @@ void checkPlyHeaderAgainstSize(const std::string& path) {
     }
     if (keyword == "end_header" || header_bytes > (1u << 20)) break;
   }
-  if (line != "end_header") return;  // not a whole PLY header: the reader reports it
+  if (line != "end_header") return 0;  // not a whole PLY header: the reader reports it
   in.seekg(0, std::ios::end);
   const double file_bytes = static_cast<double>(in.tellg());
   // The last ascii value may end the file without a separator.
@@ -126,6 +130,138 @@ void checkPlyHeaderAgainstSize(const std::string& path) {
                 std::to_string(static_cast<long long>(file_bytes)) +
                 " (truncated, or the header lies about its counts)");
   }
+  double memory = 0;
+  for (const auto& [name, count] : elements)
+    memory += count * (name == "vertex" ? 12.0 : name == "face" ? 48.0 : 0.0);
+  return memory;
+}
+
+std::int64_t fileBytes(const std::string& path) {
+  struct stat info;
+  return ::stat(path.c_str(), &info) == 0 ? static_cast<std::int64_t>(info.st_size) : 0;
+}
+
+// A legacy VTK file's section counts (POINTS, then the cell sections of 4.x "POLYGONS n size"
+// or 5.x "POLYGONS offsets connectivity" with OFFSETS / CONNECTIVITY arrays), checked against
+// the file size as for PLY: ascii values take at least two characters, binary ones their type's
+// size (cell indices at least 4 bytes). Attributes after the cells are left to VTK. Returns the
+// lower bound of the memory the mesh takes: 12 bytes per point, 8 per cell index.
+double checkLegacyVtkHeaderAgainstSize(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  const double file_bytes = static_cast<double>(fileBytes(path));
+  std::string line;
+  bool binary = false;
+  double memory = 0;
+  auto fail = [&](const std::string& header_line, double needed) {
+    throw Error(path + ": the VTK header line '" + header_line + "' needs at least " +
+                std::to_string(static_cast<long long>(needed)) + " bytes, but the file has " +
+                std::to_string(static_cast<long long>(file_bytes)) +
+                " (truncated, or the header lies about its counts)");
+  };
+  auto type_bytes = [](const std::string& type) {
+    if (type == "double" || type == "long" || type == "unsigned_long" || type == "vtktypeint64" ||
+        type == "vtktypeuint64")
+      return 8.0;
+    if (type == "short" || type == "unsigned_short") return 2.0;
+    if (type == "char" || type == "unsigned_char" || type == "bit") return 1.0;
+    return 4.0;
+  };
+  // Skips `values` values of `bytes` each (binary) or reads lines up to the next keyword
+  // (ascii); checks that they fit in the rest of the file first.
+  std::string pending;
+  auto skip = [&](const std::string& header_line, double values, double bytes) {
+    const double position = static_cast<double>(in.tellg());
+    const double needed = values * (binary ? bytes : 2.0) - (binary ? 0.0 : 1.0);
+    if (position + needed > file_bytes) fail(header_line, position + needed);
+    if (binary) {
+      in.seekg(static_cast<std::streamoff>(values * bytes), std::ios::cur);
+      return;
+    }
+    while (std::getline(in, pending)) {
+      if (!pending.empty() && std::isalpha(static_cast<unsigned char>(pending[0]))) return;
+    }
+    pending.clear();
+  };
+  auto next_line = [&](std::string& out) {
+    if (!pending.empty()) {
+      out = pending;
+      pending.clear();
+      return true;
+    }
+    while (std::getline(in, out)) {
+      if (!out.empty() && out.back() == '\r') out.pop_back();
+      if (!out.empty()) return true;
+    }
+    return false;
+  };
+  for (int header_line = 0; header_line < 3 && std::getline(in, line); ++header_line) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (header_line == 2) binary = line == "BINARY";
+  }
+  while (next_line(line)) {
+    std::istringstream words(line);
+    std::string keyword;
+    words >> keyword;
+    if (keyword == "DATASET") continue;
+    if (keyword == "POINTS") {
+      double count = -1;
+      std::string type;
+      words >> count >> type;
+      if (!(count >= 0)) return memory;  // malformed: VTK says so
+      memory += 12.0 * count;
+      skip(line, 3.0 * count, type_bytes(type));
+      if (binary) pending.clear();
+      continue;
+    }
+    if (keyword == "VERTICES" || keyword == "LINES" || keyword == "POLYGONS" ||
+        keyword == "TRIANGLE_STRIPS") {
+      double cells = -1, size = -1;
+      words >> cells >> size;
+      if (!(cells >= 0) || !(size >= 0)) return memory;
+      memory += 8.0 * size;
+      std::string array;
+      const std::streampos after = in.tellg();
+      if (next_line(array) && array.rfind("OFFSETS", 0) == 0) {
+        std::istringstream offsets_words(array);
+        std::string word, type;
+        offsets_words >> word >> type;
+        skip(line + " / " + array, cells, type_bytes(type));
+        if (next_line(array) && array.rfind("CONNECTIVITY", 0) == 0) {
+          std::istringstream words_of(array);
+          words_of >> word >> type;
+          skip(line + " / " + array, size, type_bytes(type));
+        }
+        continue;
+      }
+      pending.clear();
+      in.clear();
+      in.seekg(after);
+      skip(line, size, 4.0);
+      continue;
+    }
+    break;  // attributes or an unknown section: VTK's reader judges the rest
+  }
+  return memory;
+}
+
+// A binary STL's 80-byte header and triangle count against the file size (50 bytes per
+// triangle); a file starting with "solid" that does not match is taken as ascii. Returns the
+// lower bound of its memory: 24 bytes per triangle.
+double checkStlAgainstSize(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  char header[84] = {};
+  in.read(header, 84);
+  const double file_bytes = static_cast<double>(fileBytes(path));
+  if (in.gcount() < 84) return file_bytes / 4.0;  // too short for binary: ascii or nothing
+  std::uint32_t triangles = 0;
+  std::memcpy(&triangles, header + 80, 4);
+  const double needed = 84.0 + 50.0 * double(triangles);
+  if (needed == file_bytes) return 24.0 * double(triangles);
+  if (std::string(header, 5) == "solid") return file_bytes / 4.0;
+  throw Error(path + ": the binary STL header declares " + std::to_string(triangles) +
+              " triangles, which need " + std::to_string(static_cast<long long>(needed)) +
+              " bytes, but the file has " + std::to_string(static_cast<long long>(file_bytes)) +
+              " (truncated, or not an STL file)");
 }
 
 }  // namespace
@@ -188,8 +324,11 @@ pcl::PolygonMesh loadMesh(const std::string& path) {
   }
   requireReadableFile(path);
   pcl::PolygonMesh mesh;
+  // A lower bound of the memory the mesh takes once read, from the header's counts where the
+  // format has them, else from the file size (text formats spend a few bytes per value).
+  const double text_memory = static_cast<double>(fileBytes(path)) / 4.0;
   if (extension == ".ply") {
-    checkPlyHeaderAgainstSize(path);
+    requireMemory(path + ": reading it", std::max(checkPlyHeaderAgainstSize(path), 0.0));
     // Binary x, y, z files (ours, and most scans without colour) through the direct reader:
     // the same mesh, 1.4x faster at 1M faces (grabcut3d_bench --ply-load); anything with
     // more vertex properties (colours, normals) keeps PCL's reader, which carries them over.
@@ -201,6 +340,11 @@ pcl::PolygonMesh loadMesh(const std::string& path) {
       if (reader.read(path, mesh) < 0) throw Error(path + ": not a readable PLY mesh");
     }
   } else {
+    if (extension == ".vtk")
+      requireMemory(path + ": reading it", checkLegacyVtkHeaderAgainstSize(path));
+    if (extension == ".stl") requireMemory(path + ": reading it", checkStlAgainstSize(path));
+    if (extension == ".obj" || extension == ".vtp")
+      requireMemory(path + ": reading it", text_memory);
     vtkSmartPointer<vtkPolyData> polydata;
     if (extension == ".obj") polydata = readWithVtk<vtkOBJReader>(path);
     if (extension == ".stl") polydata = readWithVtk<vtkSTLReader>(path);
