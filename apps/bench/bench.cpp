@@ -178,21 +178,34 @@ BoxPrompt scaledBox(const BoxPrompt& box, double scale) {
   return scaled;
 }
 
-// The small prompt of the 10M target: `box` shrunk about its centre until it holds about
-// `faces` faces (bisection on the scale, counting F with the core's frustum test; untimed).
+// `box` scaled about its centre until it holds about `faces` faces (bisection on the scale,
+// counting F with the core's frustum test; untimed), the rectangle kept inside the image: the
+// small prompt of the 10M target (a scale below 1) and the huge one of issue 7 (above 1).
 BoxPrompt boxHolding(const MeshArrays& mesh, const BoxPrompt& box, std::int64_t faces) {
   const MeshView view = viewOfMeshArrays(mesh);
   const VertexScan scan = scanVertices(view);
+  auto scaled = [&](double scale) {
+    BoxPrompt b = scaledBox(box, scale);
+    b.rect.u_min = std::max(b.rect.u_min, 0.0);
+    b.rect.v_min = std::max(b.rect.v_min, 0.0);
+    b.rect.u_max = std::min(b.rect.u_max, double(b.camera.width));
+    b.rect.v_max = std::min(b.rect.v_max, double(b.camera.height));
+    return b;
+  };
   auto count = [&](double scale) {
-    return static_cast<std::int64_t>(
-        facesInsideAllFrusta(view, scan, {scaledBox(box, scale)}).size());
+    return static_cast<std::int64_t>(facesInsideAllFrusta(view, scan, {scaled(scale)}).size());
   };
   double low = 0.0, high = 1.0;
+  // Large enough to cover the whole image from any rectangle inside it.
+  const double widest =
+      2.0 * std::max(double(box.camera.width) / (box.rect.u_max - box.rect.u_min),
+                     double(box.camera.height) / (box.rect.v_max - box.rect.v_min));
+  while (high < widest && count(high) < faces) low = high, high = std::min(2.0 * high, widest);
   for (int step = 0; step < 30 && high - low > 1e-4; ++step) {
     const double middle = 0.5 * (low + high);
     (count(middle) < faces ? low : high) = middle;
   }
-  return scaledBox(box, high);
+  return scaled(high);
 }
 
 std::int64_t countDifferences(const std::vector<std::int32_t>& a,
@@ -210,7 +223,7 @@ int main(int argc, char** argv) try {
   std::string sizes_text = "10k,100k,362k,1M,3M,10M", out = "bench_out", input = "vtk";
   std::string plot_from, ply_load;
   int repeat = 3, big_repeat = 1, seed = 1;
-  std::int64_t small_box_faces = 20000;
+  std::int64_t small_box_faces = 20000, huge_box_faces = 3000000;
   double big_from = 3e6;
   bool quick = false, no_baseline = false, no_flow = false, no_plot = false, no_touch = false,
        fixed_mmap_threshold = false;
@@ -232,6 +245,10 @@ int main(int argc, char** argv) try {
       "small-box-faces", po::value(&small_box_faces)->default_value(small_box_faces),
       "also run a 'small' box (object 1's tight box shrunk about its centre to hold about this "
       "many faces) on every scene whose tight box holds more than twice as many; 0: never")(
+      "huge-box-faces", po::value(&huge_box_faces)->default_value(huge_box_faces),
+      "also run a 'huge' box (object 1's loose box grown about its centre to hold about this "
+      "many faces) on every scene of more than twice as many faces, ours only: a frustum "
+      "holding millions of faces must still finish; 0: never")(
       "input", po::value(&input)->default_value(input),
       "what ours is given: vtk (the same vtkPolyData as the baseline) or pcl (a "
       "pcl::PolygonMesh)")("out", po::value(&out)->default_value(out),
@@ -348,8 +365,13 @@ int main(int argc, char** argv) try {
       if (static_cast<std::int64_t>(tight_faces) > 2 * small_box_faces)
         prompts.emplace_back("small", boxHolding(scene.mesh, object.tight_box, small_box_faces));
     }
+    if (huge_box_faces > 0 && faces > 2 * huge_box_faces)
+      prompts.emplace_back("huge", boxHolding(scene.mesh, object.loose_box, huge_box_faces));
     for (const auto& [box_name, box] : prompts) {
       const std::vector<BoxPrompt> boxes = {box};
+      // Millions of faces in the box: ours only (the baseline and Boost's max-flow would take
+      // minutes, and the point is that ours finishes).
+      const bool huge = box_name == "huge";
       CaseRecord record;
       record.size_label = size.label;
       record.faces = faces;
@@ -393,7 +415,7 @@ int main(int argc, char** argv) try {
         if (r == 0) ours_object = run.payload.getVector<std::int32_t>();
         record.ours_peak = std::max(record.ours_peak, run.peak_working);
 
-        if (no_baseline || r >= baseline_repeat) continue;
+        if (no_baseline || huge || r >= baseline_repeat) continue;
         ChildRun base = runInChild(
             [&](Buffer& out) {
               Stopwatch total;
@@ -425,7 +447,7 @@ int main(int argc, char** argv) try {
       }
       record.object_ours = static_cast<std::int64_t>(ours_object.size());
       record.object_baseline = static_cast<std::int64_t>(baseline_object.size());
-      if (!no_baseline) {
+      if (!no_baseline && !huge) {
         record.label_differences = countDifferences(ours_object, baseline_object, record.iou);
         if (record.label_differences > 0) {
           std::cerr << "NOTE: ours and the baseline differ in " << record.label_differences
@@ -433,7 +455,7 @@ int main(int argc, char** argv) try {
           if (record.iou < 0.999) all_consistent = false;
         }
       }
-      if (!no_flow) {
+      if (!no_flow && !huge) {
         const FlowNetworkData network =
             firstIterationNetwork(scene.mesh, centroids, boxes, parameters);
         record.flow = compareMaxFlow(network, repeat, big ? std::min(repeat, big_repeat) : repeat);

@@ -228,8 +228,16 @@ std::string toMarkdown(const std::vector<CaseRecord>& records, const nlohmann::j
     std::ostringstream iou;
     iou << std::fixed << std::setprecision(6) << r.iou;
     md << "| " << withCommas(r.faces) << " | " << r.box << " | " << withCommas(r.in_box) << " | "
-       << withCommas(r.object_ours) << " | " << r.iterations << (r.converged ? "" : "*") << " / "
-       << r.baseline_iterations << (r.baseline_converged ? "" : "*") << " | " << ms(o.min) << " ("
+       << withCommas(r.object_ours) << " | " << r.iterations << (r.converged ? "" : "*") << " / ";
+    if (r.baseline_total.empty()) {
+      // Ours alone (--no-baseline, or the huge box).
+      md << "– | " << ms(o.min) << " (" << ms(o.median) << ") | – | – | "
+         << ms(summarise(r.ours_cpu).min) << " / – | "
+         << withCommas(std::int64_t(summarise(r.ours_faults).min)) << " / – | – | " << std::fixed
+         << std::setprecision(0) << double(r.ours_peak) / double(r.faces) << " / – |\n";
+      continue;
+    }
+    md << r.baseline_iterations << (r.baseline_converged ? "" : "*") << " | " << ms(o.min) << " ("
        << ms(o.median) << ") | " << ms(b.min) << " (" << ms(b.median) << ") | "
        << ratio(o.min, b.min) << " (" << times(b.min, o.min) << " faster) | "
        << ms(summarise(r.ours_cpu).min) << " / " << ms(summarise(r.baseline_cpu).min) << " | "
