@@ -324,6 +324,11 @@ int run(int argc, char** argv) {
     std::cout << "no SCENE given: showing the bundled demo scene " << scene_path << "\n";
   }
   auto mesh = std::make_shared<pcl::PolygonMesh>(loadMesh(scene_path));
+  try {
+    faceCentroids(meshArraysFromPolygonMesh(*mesh));  // checks every face and vertex
+  } catch (const Error& error) {
+    throw Error(scene_path + ": " + error.what());
+  }
   requireDisplay();
 
   Viewer viewer(mesh, out_dir);

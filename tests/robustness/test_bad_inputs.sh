@@ -5,6 +5,7 @@
 set -uo pipefail
 cli=$1
 source_dir=$2
+viewer=${3:-}  # grabcut3d_viewer, when built: its loader gets the bad files too
 work=$(mktemp -d /tmp/grabcut3d_bad_XXXXXX)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
@@ -209,6 +210,39 @@ sed -n '1,2p' left.json | tr -d '\n' | sed 's/]}$//' > both.json
 printf ',' >> both.json
 sed -n '1,2p' right.json | tr -d '\n' | sed 's/^{"boxes":\[//' >> both.json
 check frusta_do_not_intersect 2 "no face of square.ply lies inside" square.ply both.json
+
+# --- the viewer's loader -----------------------------------------------------------------------
+# The viewer reads and checks the scene and the prompt before it opens a window, so these
+# need no display (DISPLAY is unset: a file that got past the checks would end in the
+# no-display error instead, and fail the phrase test).
+check_viewer() {
+  local name=$1 phrase=$2
+  shift 2
+  env -u DISPLAY "$viewer" "$@" --exit > out.txt 2> err.txt
+  local got=$?
+  if [ "$got" -ne 2 ]; then
+    echo "FAIL viewer_$name: exit $got, expected 2: $(tail -n 2 err.txt)"
+    failed=$((failed + 1))
+  elif ! grep -qF -- "$phrase" err.txt out.txt; then
+    echo "FAIL viewer_$name: the message does not say '$phrase': $(tail -n 2 err.txt)"
+    failed=$((failed + 1))
+  else
+    passed=$((passed + 1))
+  fi
+}
+if [ -n "$viewer" ]; then
+  for file in empty.ply zero_faces.ply points.obj nan.ply inf.ply range.ply truncated.ply lies.ply \
+    huge.ply scene.xyz missing.ply folder.ply points_lie.vtk polygons_lie.vtk short.stl; do
+    check_viewer "${file%.*}" "$file" "$file"
+  done
+  check_viewer prompt_malformed "malformed.json: malformed JSON" square.ply --prompt malformed.json
+  check_viewer prompt_wrong_type "types.json: boxes[0].camera.fx: expected a number" square.ply \
+    --prompt types.json
+  check_viewer focal_not_positive "focal.json: box 0: camera fx and fy must be finite" square.ply \
+    --prompt focal.json
+else
+  echo "SKIP the viewer's loader: grabcut3d_viewer was not built"
+fi
 
 # --- outputs ----------------------------------------------------------------------------------
 check output_in_missing_folder 2 "nofolder/object.ply: the folder nofolder does not exist" \
