@@ -1,7 +1,7 @@
 # Fuzz targets. With GRABCUT3D_FUZZ=ON and clang they are libFuzzer programs (fuzz_prompt,
-# fuzz_segment; docs/robustness.md has the commands); otherwise they are built with a small
+# fuzz_segment, fuzz_ply; docs/robustness.md has the commands); otherwise they are built with a small
 # driver that replays the seed corpus, which ctest runs as a smoke test.
-foreach(target prompt segment)
+foreach(target prompt segment ply)
   if(GRABCUT3D_FUZZ)
     add_executable(fuzz_${target} fuzz_${target}.cpp)
     target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
