@@ -43,6 +43,11 @@ struct Learned {
   LccpOptions lccp;
 };
 
+// grabcut3d_colour's colour_weight: the best of the weights tried on the OSD learn frames
+// (docs/evaluation.md, "Colour term"). Only OSD has colour: on the synthetic and PSB scenes
+// the term would be inactive (grabcut3d_given with --colour-weight shows it).
+constexpr double kColourWeight = 1.0;
+
 // The comparison: every method on the protocol's box.
 std::vector<NamedMethod> protocolMethods(const std::string& suite, const Learned& learned) {
   Parameters one_iteration;
@@ -56,7 +61,10 @@ std::vector<NamedMethod> protocolMethods(const std::string& suite, const Learned
                                       {"pcl_mincut", pclMinCut(learned.mincut)},
                                       {"pcl_lccp", pclLccp(learned.lccp)}};
   if (learned.ours_given) methods.push_back({"grabcut3d_given", grabcut3dMethod(learned.ours)});
-  if (suite == "osd") {
+  if (suite == "osd") {  // the suite with colour
+    Parameters colour;   // the colour term at the weight the OSD learn frames chose
+    colour.colour_weight = kColourWeight;
+    methods.push_back({"grabcut3d_colour", grabcut3dMethod(colour)});
     methods.push_back({"pcl_grabcut", pclGrabCut(GrabCutOptions())});
     GrabCutOptions textbook;
     textbook.textbook_beta = true;
@@ -191,7 +199,7 @@ int main(int argc, char** argv) try {
   std::string suite, data, out, method_list, images;
   bool jitter = false, do_sweep = false, tune_peers = false;
   Learned learned;
-  std::vector<double> ours(6, NAN);
+  std::vector<double> ours(7, NAN);
   po::options_description options(
       "usage: grabcut3d_eval --suite synthetic|osd|psb --data DIR --out OUTDIR [--methods LIST] "
       "[--jitter] [--sweep] [--tune-peers]\n\n"
@@ -215,6 +223,7 @@ int main(int argc, char** argv) try {
       "hole-bridge", po::value(&ours[3]), "grabcut3d_given: hole_bridge_links")(
       "max-iterations", po::value(&ours[4]), "grabcut3d_given: max_iterations")(
       "hidden-weight", po::value(&ours[5]), "grabcut3d_given: hidden_part_weight")(
+      "colour-weight", po::value(&ours[6]), "grabcut3d_given: colour_weight (0 = off)")(
       "mincut-radius",
       po::value(&learned.mincut.radius_factor)->default_value(learned.mincut.radius_factor),
       "pcl_mincut radius factor")(
@@ -247,6 +256,8 @@ int main(int argc, char** argv) try {
       *given[k] = ours[k];
     } else if (k == 5) {
       learned.ours.hidden_part_weight = ours[k];
+    } else if (k == 6) {
+      learned.ours.colour_weight = ours[k];
     } else {
       learned.ours.max_iterations = static_cast<int>(ours[k]);
     }

@@ -1,10 +1,13 @@
+#include "grabcut3d/mesh_colours.h"
 #include "grabcut3d/mesh_graph.h"
 #include "suites.h"
 
 namespace grabcut3d::eval {
 
-void finishScene(Scene& scene) {
-  scene.graph = std::make_shared<const SurfaceGraph>(buildFaceGraph(scene.mesh));
+void finishScene(Scene& scene, const std::vector<Eigen::Vector3f>& vertex_colours) {
+  SurfaceGraph graph = buildFaceGraph(scene.mesh);
+  graph.colours = faceColours(viewOfMeshArrays(scene.mesh), vertex_colours);
+  scene.graph = std::make_shared<const SurfaceGraph>(std::move(graph));
   scene.points.resize(scene.mesh.points.size());
   for (std::size_t i = 0; i < scene.points.size(); ++i)
     scene.points[i] = scene.mesh.points[i].cast<double>();

@@ -44,7 +44,11 @@ std::vector<Case> loadFrame(const std::string& path) {
   } catch (const Error& error) {
     throw Error(path + ": " + error.what());
   }
-  finishScene(*scene);
+  // The frame's colours, for the colour term (Parameters::colour_weight).
+  std::vector<Eigen::Vector3f> colours(n);
+  for (std::size_t i = 0; i < n; ++i)
+    colours[i] = Eigen::Vector3f(labelled[i].r, labelled[i].g, labelled[i].b) / 255.0f;
+  finishScene(*scene, colours);
 
   std::map<int, std::vector<std::size_t>> objects;
   for (std::size_t i = 0; i < n; ++i)

@@ -10,8 +10,9 @@
 
 namespace grabcut3d::eval {
 
-/// Builds a Scene's graph, vertex positions and validity from its mesh (and organized cloud).
-void finishScene(Scene& scene);
+/// Builds a Scene's graph, vertex positions and validity from its mesh (and organized cloud);
+/// with per-vertex colours, the graph gets the faces' (the mean of their vertices').
+void finishScene(Scene& scene, const std::vector<Eigen::Vector3f>& vertex_colours = {});
 
 /// Folders made by `grabcut3d generate` (DIR itself, or its subfolders, holding scene.json):
 /// every object with its loose box; odd seeds are the learn part, even seeds the test part.

@@ -4,11 +4,14 @@ grabcut3d_add_module(core
   SOURCES
     src/box_prompt.cpp
     src/box_region.cpp
+    src/colour_model.cpp
+    src/colour_term.cpp
     src/component_filter.cpp
     src/data_term.cpp
     src/edge_weights.cpp
     src/grabcut3d_mesh.cpp
     src/max_flow.cpp
+    src/mesh_colours.cpp
     src/mesh_conversion.cpp
     src/mesh_graph.cpp
     src/mesh_io.cpp

@@ -6,6 +6,7 @@
 
 #include "grabcut3d/box_region.h"
 #include "grabcut3d/error.h"
+#include "grabcut3d/mesh_colours.h"
 #include "grabcut3d/mesh_conversion.h"
 #include "grabcut3d/mesh_view.h"
 #include "grabcut3d/stopwatch.h"
@@ -20,6 +21,7 @@ void GrabCut3DMesh::setInputMesh(const pcl::PolygonMesh::ConstPtr& mesh) {
   polydata_ = nullptr;
   view_.reset();
   vertex_scan_ = {};
+  vertex_colours_.reset();
   graph_.reset();
   graph_from_user_ = false;
   input_timings_.clear();
@@ -57,9 +59,21 @@ std::shared_ptr<const SurfaceGraph> GrabCut3DMesh::getGraph() {
   // A non-finite vertex fails even when no face uses it, after any bad face, as in the box
   // region path (faceCentroids checks in that order).
   if (vertex_scan_.first_non_finite >= 0) faceCentroids(arrays);
-  graph_ = std::make_shared<const SurfaceGraph>(buildFaceGraph(arrays, &topology_));
+  SurfaceGraph graph = buildFaceGraph(arrays, &topology_);
   input_timings_.emplace_back("adjacency", watch.lap());
+  // Kept with the graph: a later prompt may turn the colour term on.
+  graph.colours = faceColours(*view_, vertexColours());
+  if (!graph.colours.empty()) input_timings_.emplace_back("colours", watch.lap());
+  graph_ = std::make_shared<const SurfaceGraph>(std::move(graph));
   return graph_;
+}
+
+const std::vector<Eigen::Vector3f>& GrabCut3DMesh::vertexColours() {
+  if (!vertex_colours_) {
+    vertex_colours_ =
+        mesh_ ? grabcut3d::vertexColours(mesh_->cloud) : grabcut3d::vertexColours(polydata_.Get());
+  }
+  return *vertex_colours_;
 }
 
 void GrabCut3DMesh::initCompute() {
@@ -92,8 +106,13 @@ void GrabCut3DMesh::runOnBoxRegion() {
   StageTimings region_timings;
   const BoxRegion region = findBoxRegion(*view_, vertex_scan_, boxes_, &region_timings);
   watch.lap();
-  auto graph = std::make_shared<const SurfaceGraph>(buildFaceGraph(region.mesh, &topology_));
+  SurfaceGraph region_graph = buildFaceGraph(region.mesh, &topology_);
   region_timings.emplace_back("adjacency", watch.lap());
+  if (parameters_.colour_weight > 0.0) {
+    region_graph.colours = faceColours(*view_, vertexColours(), region.faces);
+    region_timings.emplace_back("colours", watch.lap());
+  }
+  auto graph = std::make_shared<const SurfaceGraph>(std::move(region_graph));
   result_ = GrabCutSolver(graph, parameters_).segment(region.foreground, boxes_);
   result_.timings.insert(result_.timings.begin(), region_timings.begin(), region_timings.end());
   watch.lap();

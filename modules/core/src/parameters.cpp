@@ -28,6 +28,10 @@ void validateParameters(const Parameters& p) {
           p.hole_bridge_links, "a finite value >= 0");
   require(p.hidden_part_weight >= 0.0 && p.hidden_part_weight <= 1.0, "hidden_part_weight",
           p.hidden_part_weight, "a value in [0, 1]");
+  require(std::isfinite(p.colour_weight) && p.colour_weight >= 0.0, "colour_weight",
+          p.colour_weight, "a finite value >= 0 (0 turns the colour term off)");
+  require(p.colour_components >= 1 && p.colour_components <= 16, "colour_components",
+          p.colour_components, "an integer in [1, 16]");
   require(p.max_iterations >= 1 && p.max_iterations <= 1000, "max_iterations", p.max_iterations,
           "an integer in [1, 1000]");
 }

@@ -1,5 +1,6 @@
 #include "grabcut3d/segmentation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -56,13 +57,17 @@ class FlowNetwork {
   }
 
   /// Terminal capacities for the data term of F: cutting source->f pays U(0) of F faces,
-  /// cutting f->sink pays the label 1 (K on B, the links into fixed background on F).
-  void setDataTerm(const DataTerm& data, const std::vector<std::uint8_t>& foreground) {
+  /// cutting f->sink pays the label 1 (K on B, the links into fixed background on F). The
+  /// colour term's two costs enter as their difference on one side (the same cut, less flow).
+  void setDataTerm(const DataTerm& data, const ColourTerm& colour,
+                   const std::vector<std::uint8_t>& foreground) {
     for (std::size_t v = 0; v < graph_node_.size(); ++v) {
       const std::int32_t i = graph_node_[v];
       if (foreground[i]) {
-        flow_.setTerminalCapacities(static_cast<int>(v), data.background_cost[i],
-                                    boundary_capacity_[v]);
+        const double excess = colour.excess(i);
+        flow_.setTerminalCapacities(static_cast<int>(v),
+                                    data.background_cost[i] + std::max(excess, 0.0),
+                                    boundary_capacity_[v] + std::max(-excess, 0.0));
       } else {
         flow_.setTerminalCapacities(static_cast<int>(v), 0.0,
                                     background_cost_ + boundary_capacity_[v]);
@@ -113,10 +118,13 @@ std::int64_t countSet(const std::vector<std::uint8_t>& mask) {
 
 double segmentationEnergy(const SurfaceGraph& graph, const EdgeWeights& weights,
                           const DataTerm& data, const std::vector<std::uint8_t>& foreground,
-                          const std::vector<std::uint8_t>& labels, const Parameters& parameters) {
+                          const std::vector<std::uint8_t>& labels, const Parameters& parameters,
+                          const ColourTerm& colour) {
   double data_energy = 0.0, smoothness_energy = 0.0;
   for (std::int32_t i = 0; i < graph.numNodes(); ++i) {
     if (foreground[i] && !labels[i]) data_energy += data.background_cost[i];
+    if (foreground[i] && colour.active())
+      data_energy += labels[i] ? colour.object_cost[i] : colour.background_cost[i];
     if (!foreground[i] && labels[i]) data_energy += parameters.hard_background_cost;
     for (std::int64_t k = graph.offsets[i]; k < graph.offsets[i + 1]; ++k) {
       const std::int32_t j = graph.neighbors[k];
@@ -177,12 +185,19 @@ SegmentationResult GrabCutSolver::segment(const std::vector<std::uint8_t>& initi
     for (std::size_t i = 0; i < visible.size(); ++i)
       hidden_factor[i] = visible[i] ? 1.0 : parameters_.hidden_part_weight;
   }
+  // The rest's colour samples: F and its one-ring (colour_term.h).
+  const bool use_colour = parameters_.colour_weight > 0.0 && !graph.colours.empty();
+  const std::vector<std::uint8_t> colour_samples =
+      use_colour ? colourSampleRegion(graph, initial_foreground) : std::vector<std::uint8_t>();
   std::vector<double> part_weight;
   double data_seconds = 0.0, flow_seconds = 0.0, filter_seconds = 0.0;
   std::vector<std::uint8_t> foreground = initial_foreground;
   while (result.iterations < parameters_.max_iterations) {
     const DataTerm data = computeDataTerm(graph, result.weights, foreground, parameters_);
-    network.setDataTerm(data, foreground);
+    const ColourTerm colour =
+        use_colour ? computeColourTerm(graph, foreground, colour_samples, parameters_)
+                   : ColourTerm();
+    network.setDataTerm(data, colour, foreground);
     network.setWarmStart(data);
     data_seconds += watch.lap();
     network.solve();
@@ -190,13 +205,15 @@ SegmentationResult GrabCutSolver::segment(const std::vector<std::uint8_t>& initi
     flow_seconds += watch.lap();
     if (parameters_.keep_largest_component) {
       part_weight = data.background_cost;
+      for (std::int32_t i = 0; colour.active() && i < graph.numNodes(); ++i)
+        part_weight[i] += std::max(colour.excess(i), 0.0);
       for (std::size_t i = 0; i < hidden_factor.size(); ++i) part_weight[i] *= hidden_factor[i];
       labels = keepLargestComponent(graph, labels, part_weight, hole_bridge);
     }
     filter_seconds += watch.lap();
     ++result.iterations;
     result.energy =
-        segmentationEnergy(graph, result.weights, data, foreground, labels, parameters_);
+        segmentationEnergy(graph, result.weights, data, foreground, labels, parameters_, colour);
     result.energy_per_iteration.push_back(result.energy);
     result.converged = labels == foreground;
     foreground = std::move(labels);

@@ -59,6 +59,11 @@ void checkSurfaceGraph(const SurfaceGraph& graph) {
   if (graph.normals.size() != graph.positions.size() ||
       graph.areas.size() != graph.positions.size())
     fail("positions, normals and areas differ in length");
+  if (!graph.colours.empty() && graph.colours.size() != graph.positions.size())
+    fail("colours are neither empty nor one per node");
+  for (std::size_t i = 0; i < graph.colours.size(); ++i)
+    if (!graph.colours[i].allFinite())
+      fail("node " + std::to_string(i) + " has a non-finite colour");
   if (graph.offsets.size() != static_cast<std::size_t>(n) + 1 || graph.offsets.front() != 0 ||
       graph.offsets.back() != graph.numLinks())
     fail("offsets do not span the link arrays");

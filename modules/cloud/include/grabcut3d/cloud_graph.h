@@ -52,6 +52,8 @@ struct CloudGraphOptions {
 ///                    normalisers read it: the normalisers are means over links and the data
 ///                    term is a path length; only the component filter's area fallback does.
 ///   graph.geodesic   the point distance (d_delta of the link)
+///   graph.colours    the points' RGB for point types with rgb / rgba (PointXYZRGB(A),
+///                    PointXYZRGBNormal...), empty otherwise: the colour term's input
 /// Convexity is left to the core's edge weights (isConvexLink: (n_i - n_j).(x_i - x_j) > 0,
 /// LCCP's local convexity criterion), fed with the normals above; the graph stores none.
 struct CloudGraph {

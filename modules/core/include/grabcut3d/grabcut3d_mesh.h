@@ -28,6 +28,10 @@ namespace grabcut3d {
 ///   pcl::PointIndices object_faces;
 ///   grabcut->segment(object_faces);       // indices into mesh->polygons
 ///
+/// Colour: when the input has vertex colours (a PCL mesh's rgb / rgba field, VTK's unsigned
+/// char point scalars), each face gets the mean of its vertices' colours, and
+/// Parameters::colour_weight > 0 turns the colour term on (colour_term.h).
+///
 /// Only the faces inside the boxes' frusta and the faces sharing an edge with them take part
 /// (the rest is hard background), so the cost follows the box, not the scene: the mesh is read
 /// in place (mesh_view.h; the input must stay unchanged while it is set), and each segment()
@@ -88,11 +92,14 @@ class GrabCut3DMesh {
   void run();
   void runOnBoxRegion();
   void prepareInput();
+  /// The input's per-vertex colours (mesh_colours.h; empty without colour), read once.
+  const std::vector<Eigen::Vector3f>& vertexColours();
 
   pcl::PolygonMesh::ConstPtr mesh_;
   vtkSmartPointer<vtkPolyData> polydata_;
-  std::optional<MeshView> view_;               // the mesh input, read in place
-  VertexScan vertex_scan_;                     // of view_, for the frustum test
+  std::optional<MeshView> view_;  // the mesh input, read in place
+  VertexScan vertex_scan_;        // of view_, for the frustum test
+  std::optional<std::vector<Eigen::Vector3f>> vertex_colours_;
   std::shared_ptr<const SurfaceGraph> graph_;  // the whole graph, or the user's
   bool graph_from_user_ = false;
   bool restrict_to_box_region_ = true;

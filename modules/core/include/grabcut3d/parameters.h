@@ -45,6 +45,14 @@ struct Parameters {
   /// behind it. 1 weighs all alike; 0.25 was fixed on the synthetic learn scenes' jittered
   /// boxes (docs/parameters.md).
   double hidden_part_weight = 0.25;
+  /// Weight of the colour term (colour_term.h), 0 = off: where the graph has per-node colours
+  /// (SurfaceGraph::colours), Gaussian mixtures of the object's and the rest's colours are
+  /// re-fitted at each refinement and add colour_weight times a cost in [0, 1] to the data
+  /// term of F. Off by default: on the OSD learn frames it did not clearly help
+  /// (docs/parameters.md, "Colour term").
+  double colour_weight = 0.0;
+  /// Gaussians per colour model (2D GrabCut's 5).
+  int colour_components = 5;
 };
 
 /// Throws grabcut3d::Error naming the first parameter out of its range.

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "grabcut3d/box_prompt.h"
+#include "grabcut3d/colour_term.h"
 #include "grabcut3d/data_term.h"
 #include "grabcut3d/edge_weights.h"
 #include "grabcut3d/parameters.h"
@@ -32,10 +33,12 @@ struct SegmentationResult {
 
 /// E(L) = sum_f U(l_f) + gamma * sum over undirected links with different labels of
 /// exp(-D / sigma_v), for the data term of `foreground` (F; the rest is B with cost K for
-/// the label 1, infinite by default).
+/// the label 1, infinite by default), plus the colour term's cost of each label of F when it
+/// is active.
 double segmentationEnergy(const SurfaceGraph& graph, const EdgeWeights& weights,
                           const DataTerm& data, const std::vector<std::uint8_t>& foreground,
-                          const std::vector<std::uint8_t>& labels, const Parameters& parameters);
+                          const std::vector<std::uint8_t>& labels, const Parameters& parameters,
+                          const ColourTerm& colour = {});
 
 /// The stateful solver: holds a graph and the parameters; each segment() call runs the
 /// iterative refinement from an initial foreground. Its flow graph is built once per call and

@@ -18,6 +18,9 @@ namespace grabcut3d {
 ///   neighbors    m   the node at the other end of each link
 ///   geodesic     m   d_delta of the link: centroid -> shared-edge midpoint -> centroid for faces,
 ///                    the point distance for clouds
+///   colours      n/0 optional per-node RGB in [0, 1]: a face's is the mean of its vertices'
+///                    colours, a point's its own; empty when the input has no colour (then the
+///                    colour term, Parameters::colour_weight, is inactive)
 /// Links of a node are sorted by neighbour index and appear once per neighbour, so the graph
 /// is simple and symmetric: j in N(i) iff i in N(j), with equal geodesic both ways.
 struct SurfaceGraph {
@@ -27,6 +30,7 @@ struct SurfaceGraph {
   std::vector<std::int64_t> offsets{0};
   std::vector<std::int32_t> neighbors;
   std::vector<double> geodesic;
+  std::vector<Eigen::Vector3f> colours;
 
   std::int32_t numNodes() const { return static_cast<std::int32_t>(positions.size()); }
   std::int64_t numLinks() const { return static_cast<std::int64_t>(neighbors.size()); }

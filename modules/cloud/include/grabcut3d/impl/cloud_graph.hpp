@@ -19,13 +19,23 @@ CloudGraph buildCloudGraph(const pcl::PointCloud<PointT>& cloud, const pcl::Indi
     // Only coordinates (and normals) enter the graph: one copy keeps the builder untemplated.
     pcl::PointCloud<pcl::PointXYZ> xyz;
     pcl::copyPointCloud(cloud, xyz);
+    CloudGraph result;
     if constexpr (pcl::traits::has_normal_v<PointT>) {
       pcl::PointCloud<pcl::Normal> normals;
       pcl::copyPointCloud(cloud, normals);
-      return buildCloudGraph(xyz, &normals, indices, options);
+      result = buildCloudGraph(xyz, &normals, indices, options);
     } else {
-      return buildCloudGraph(xyz, nullptr, indices, options);
+      result = buildCloudGraph(xyz, nullptr, indices, options);
     }
+    if constexpr (pcl::traits::has_color_v<PointT>) {
+      // The colour term's per-node colours (Parameters::colour_weight).
+      result.graph.colours.resize(result.point_of_node.size());
+      for (std::size_t k = 0; k < result.point_of_node.size(); ++k) {
+        const PointT& p = cloud[result.point_of_node[k]];
+        result.graph.colours[k] = Eigen::Vector3f(p.r, p.g, p.b) / 255.0f;
+      }
+    }
+    return result;
   }
 }
 
