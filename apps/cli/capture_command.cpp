@@ -199,7 +199,10 @@ int runCapture(const std::vector<std::string>& arguments) {
       "sigma-v", po::value(&parameters.sigma_v)->default_value(parameters.sigma_v),
       "smoothness scale")("sigma-u",
                           po::value(&parameters.sigma_u)->default_value(parameters.sigma_u),
-                          "data term scale");
+                          "data term scale")(
+      "colour-weight",
+      po::value(&parameters.colour_weight)->default_value(parameters.colour_weight),
+      "weight of the colour term (0 = off; needs vertex colours)");
   if (!parseArguments(options, arguments)) return 0;
   validateParameters(parameters);
   const bool frame_given = std::find_if(arguments.begin(), arguments.end(), [](const auto& a) {

@@ -43,7 +43,10 @@ int runSegment(const std::vector<std::string>& arguments) {
                           "data term scale")(
       "max-iterations",
       po::value(&parameters.max_iterations)->default_value(parameters.max_iterations),
-      "cap on refinement iterations");
+      "cap on refinement iterations")(
+      "colour-weight",
+      po::value(&parameters.colour_weight)->default_value(parameters.colour_weight),
+      "weight of the colour term (0 = off; needs vertex colours)");
   if (!parseArguments(options, arguments)) return 0;
   validateParameters(parameters);
 
@@ -93,6 +96,8 @@ int runSegment(const std::vector<std::string>& arguments) {
                            {"object_faces", result.object_nodes},
                            {"iterations", result.iterations},
                            {"converged", result.converged},
+                           {"colour_weight", parameters.colour_weight},
+                           {"colour_active", result.colour_active},
                            {"energy", result.energy},
                            {"energy_per_iteration", result.energy_per_iteration},
                            {"normalisers",
@@ -115,6 +120,9 @@ int runSegment(const std::vector<std::string>& arguments) {
   std::cout << "faces: " << num_faces << ", in the box(es): " << result.initial_foreground
             << ", object: " << result.object_nodes << ", iterations: " << result.iterations
             << (result.converged ? "" : " (cap reached)") << "\n";
+  if (parameters.colour_weight > 0.0 && !result.colour_active)
+    std::cout << "note: the colour term stayed off: " << mesh_path
+              << " has no vertex colours (rgb / rgba), or nothing lies around the box(es)\n";
   std::cout << "time: load " << load_seconds << " s, segmentation " << total_after_load << " s\n";
   if (!truth.empty()) {
     std::vector<std::uint8_t> truth_mask(truth.size());

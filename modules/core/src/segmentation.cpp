@@ -198,6 +198,7 @@ SegmentationResult GrabCutSolver::segment(const std::vector<std::uint8_t>& initi
         use_colour ? computeColourTerm(graph, foreground, colour_samples, parameters_)
                    : ColourTerm();
     network.setDataTerm(data, colour, foreground);
+    result.colour_active = result.colour_active || colour.active();
     network.setWarmStart(data);
     data_seconds += watch.lap();
     network.solve();

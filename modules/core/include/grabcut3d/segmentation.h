@@ -25,7 +25,10 @@ struct SegmentationResult {
   std::int64_t object_nodes = 0;        ///< nodes labelled 1
   int iterations = 0;                   ///< graph-cut solves run
   bool converged = false;  ///< the last solve left the labels unchanged (else the cap stopped it)
-  double energy = 0.0;     ///< E(L) of the final labels under the last data term
+  /// The colour term took part in at least one cut (colour_weight > 0, the graph has colours,
+  /// and both F and the rest had colour samples).
+  bool colour_active = false;
+  double energy = 0.0;  ///< E(L) of the final labels under the last data term
   std::vector<double> energy_per_iteration;
   EdgeWeights weights;  ///< normalisers and per-link terms, for reports and tests
   StageTimings timings;
