@@ -58,6 +58,47 @@ std::vector<std::uint8_t> pointMask(std::size_t size, const pcl::PointIndices& i
   return mask;
 }
 
+// A flat unorganized cloud (a 61 x 61 lattice of [0, 30]^2, z = 0) whose points differ only in
+// colour: a red patch [11, 19]^2 in green. The box of [5, 25]^2 seen from above.
+TEST(GrabCut3DCloud, TheColourTermPicksTheRedPatchOfAFlatCloud) {
+  auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZRGB>>();
+  std::vector<std::uint8_t> red;
+  for (int y = 0; y <= 60; ++y) {
+    for (int x = 0; x <= 60; ++x) {
+      pcl::PointXYZRGB p;
+      p.x = 0.5f * x, p.y = 0.5f * y, p.z = 0.0f;
+      red.push_back(p.x > 11 && p.x < 19 && p.y > 11 && p.y < 19);
+      p.r = red.back() ? 204 : 77, p.g = red.back() ? 26 : 128, p.b = red.back() ? 26 : 77;
+      cloud->push_back(p);
+    }
+  }
+  BoxPrompt box;
+  box.camera.width = box.camera.height = 30;
+  box.camera.fx = box.camera.fy = 10.0;
+  box.camera.cx = box.camera.cy = 15.0;
+  box.camera.world_to_camera.topRightCorner<3, 1>() = Eigen::Vector3d(-15, -15, 10);
+  box.rect = {5.0, 5.0, 25.0, 25.0};
+  GrabCut3DCloud<pcl::PointXYZRGB> grabcut;
+  grabcut.setInputCloud(cloud);
+  grabcut.setBoxes({box});
+  Parameters parameters;
+  parameters.gamma = 10.0;  // at the default, the cheapest cut of a flat patch is no object
+  grabcut.setParameters(parameters);
+  pcl::PointIndices off, on;
+  grabcut.segment(off);
+  EXPECT_FALSE(grabcut.getResult().colour_active);
+  parameters.colour_weight = 10.0;
+  grabcut.setParameters(parameters);
+  grabcut.segment(on);
+  EXPECT_TRUE(grabcut.getResult().colour_active);
+  const double iou_off = scoreBinary(pointMask(cloud->size(), off), red).iou();
+  const double iou_on = scoreBinary(pointMask(cloud->size(), on), red).iou();
+  EXPECT_LT(iou_off, 0.5);
+  EXPECT_GT(iou_on, 0.9);
+  std::cout << "flat coloured cloud: IoU with the red patch " << iou_off << " off, " << iou_on
+            << " on\n";
+}
+
 TEST(GrabCut3DCloud, MissingInputsAreClearErrors) {
   GrabCut3DCloud<pcl::PointXYZ> grabcut;
   pcl::PointIndices object;

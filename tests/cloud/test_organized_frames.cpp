@@ -158,5 +158,38 @@ TEST(OrganizedMesh, AGeneratedFrameGivesItsObjectFromAPixelBox) {
             << mesh_iou << ", cloud " << cloud_iou << "\n";
 }
 
+TEST(OrganizedMesh, TheFrameColoursReachTheGraphsOfBothPaths) {
+  const GeneratedFrame g = generatedFrame();
+  auto colourOf = [&](std::size_t pixel) -> Eigen::Vector3f {
+    const auto& p = (*g.cloud)[pixel];
+    return Eigen::Vector3f(p.r, p.g, p.b) / 255.0f;
+  };
+  // The mesh path: a face's colour is the mean of its pixels'.
+  auto mesh = std::make_shared<pcl::PolygonMesh>(organizedPolygonMesh(*g.cloud));
+  GrabCut3DMesh by_mesh;
+  by_mesh.setInputMesh(mesh);
+  const auto graph = by_mesh.getGraph();
+  ASSERT_EQ(graph->colours.size(), mesh->polygons.size());
+  for (std::size_t f = 0; f < mesh->polygons.size(); f += 97) {
+    Eigen::Vector3f mean = Eigen::Vector3f::Zero();
+    for (const auto v : mesh->polygons[f].vertices) mean += colourOf(v);
+    mean /= float(mesh->polygons[f].vertices.size());
+    EXPECT_LT((graph->colours[f] - mean).norm(), 1e-6) << "face " << f;
+  }
+  // The cloud path (a sample of the pixels): a node's colour is its point's.
+  pcl::Indices sample;
+  for (std::size_t i = 0; i < g.cloud->size(); i += 50)
+    if (std::isfinite((*g.cloud)[i].z)) sample.push_back(pcl::index_t(i));
+  const CloudGraph nodes = buildCloudGraph(*g.cloud, &sample);
+  ASSERT_GT(nodes.point_of_node.size(), 1000u);
+  ASSERT_EQ(nodes.graph.colours.size(), nodes.point_of_node.size());
+  for (std::size_t k = 0; k < nodes.point_of_node.size(); ++k)
+    ASSERT_EQ(nodes.graph.colours[k], colourOf(nodes.point_of_node[k])) << "node " << k;
+  // XYZ clouds have none.
+  pcl::PointCloud<pcl::PointXYZ> xyz;
+  pcl::copyPointCloud(*g.cloud, xyz);
+  EXPECT_TRUE(buildCloudGraph(xyz, nullptr, &sample).graph.colours.empty());
+}
+
 }  // namespace
 }  // namespace grabcut3d
