@@ -46,6 +46,15 @@ done
   --labels "$work/again.txt" > /dev/null || fail "second run failed"
 cmp -s "$work/again.txt" "$work/labels_1.txt" || fail "labels differ between two runs"
 
+# The colour term: a mesh without vertex colours leaves it off (same labels, and a note).
+expect_exit 0 "the colour term stayed off" "$cli" segment --mesh "$work/scene/scene.ply" \
+  --prompt "$work/scene/object_1.prompt.json" --labels "$work/colour.txt" --colour-weight 1 \
+  --report "$work/colour.json"
+cmp -s "$work/colour.txt" "$work/labels_1.txt" || fail "--colour-weight changed a colourless mesh's labels"
+grep -q '"colour_active": false' "$work/colour.json" || fail "report lacks colour_active false"
+expect_exit 2 "colour_weight" "$cli" segment --mesh "$work/scene/scene.ply" \
+  --prompt "$work/scene/object_1.prompt.json" --labels "$work/none.txt" --colour-weight -1
+
 # The bundled demo scene is what the generator makes from the spec in its manifest.
 expect_exit 0 "written to" "$cli" generate --out "$work/demo" --faces 40000 --seed 5 --noise 0.1
 for file in scene.ply scene.truth.txt object_1.prompt.json; do

@@ -48,8 +48,9 @@ struct Parameters {
   /// Weight of the colour term (colour_term.h), 0 = off: where the graph has per-node colours
   /// (SurfaceGraph::colours), Gaussian mixtures of the object's and the rest's colours are
   /// re-fitted at each refinement and add colour_weight times a cost in [0, 1] to the data
-  /// term of F. Off by default: on the OSD learn frames it did not clearly help
-  /// (docs/parameters.md, "Colour term").
+  /// term of F. Off by default: on the OSD learn frames the best weight tried, 1, raised the
+  /// mean IoU from 0.699 to 0.724 but lost on 4 of the 11 objects, which is no clear gain
+  /// (docs/parameters.md, "Colour term"). Scenes without colour leave it inactive.
   double colour_weight = 0.0;
   /// Gaussians per colour model (2D GrabCut's 5).
   int colour_components = 5;
