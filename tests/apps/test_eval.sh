@@ -31,8 +31,8 @@ osd)
   [ -f "$shared/osd/test0.pcd" ] || { echo "SKIP: $shared/osd/test0.pcd is absent"; exit 77; }
   mkdir -p "$work/data" && ln -s "$shared/osd/test0.pcd" "$work/data/"
   "$eval_bin" --suite osd --data "$work/data" --out "$work/out" \
-    --methods box_only,grabcut3d,pcl_lccp 2> "$work/log"
-  check "$work/out" "box_only;grabcut3d;pcl_lccp;grabcut3d_depth;grabcut3d_two_views"
+    --methods box_only,grabcut3d,grabcut3d_colour,pcl_lccp 2> "$work/log"
+  check "$work/out" "box_only;grabcut3d;grabcut3d_colour;pcl_lccp;grabcut3d_depth;grabcut3d_two_views"
   ;;
 psb)
   [ -f "$shared/psb/off/1.off" ] || { echo "SKIP: $shared/psb/off/1.off is absent"; exit 77; }
