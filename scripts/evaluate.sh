@@ -10,13 +10,14 @@ build=${GRABCUT3D_BUILD_DIR:-$root/build}
 E=$build/apps/eval/grabcut3d_eval
 D=../shared/datasets
 [ -d "$D/osd" ] && [ -d "$D/psb" ] || { echo "evaluate.sh: $D/osd and $D/psb are needed" >&2; exit 2; }
-mkdir -p data/synthetic data/osd_learn
+mkdir -p data/synthetic data/osd_learn data/osd_test
 # synthetic: learn = odd seeds, test = even seeds (disjoint from the unit tests' seeds 2 and 4)
 for s in 1 3 5 7 6 8 10 12; do
   [ -f data/synthetic/seed$s/scene.ply ] ||
     "$build/apps/cli/grabcut3d" generate --out data/synthetic/seed$s --faces 100000 --seed $s --noise 0.1 > /dev/null
 done
 ln -sf "$root/$D"/osd/learn*.pcd data/osd_learn/
+ln -sf "$root/$D"/osd/test*.pcd data/osd_test/
 # 1. learn-part sweeps: ours (gamma, sigma_u, sigma_v) and the peers' parameters
 "$E" --suite osd --data data/osd_learn --out out/osd_sweep --methods none --sweep --tune-peers
 "$E" --suite synthetic --data data/synthetic --out out/synthetic_sweep --methods none --sweep --tune-peers
@@ -28,4 +29,11 @@ ln -sf "$root/$D"/osd/learn*.pcd data/osd_learn/
   --mincut-sigma 0.02 --lccp-margin 0.1 --lccp-concavity 5
 "$E" --suite psb --data $D/psb --out out/psb \
   --methods box_only,grabcut3d,grabcut3d_one_iteration,grabcut3d_paper,pcl_mincut,pcl_lccp
+# 3. the colour term's weight on the OSD learn frames, and the test frames reported apart
+for w in 0 0.25 0.5 1 2 4 8; do
+  for part in learn test; do
+    "$E" --suite osd --data data/osd_$part --out out/osd_colour_${part}_$w --methods grabcut3d_given \
+      --colour-weight $w
+  done
+done
 echo "evaluate.sh: tables in out/{osd,synthetic,psb}/summary.md, sweeps in out/*_sweep/sweep.md"
