@@ -4,17 +4,24 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <limits>
 
 #include <pcl/conversions.h>
 #include <pcl/point_types.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkUnsignedCharArray.h>
 
 #include "grabcut3d/binary_scores.h"
 #include "grabcut3d/colour_term.h"
 #include "grabcut3d/data_term.h"
 #include "grabcut3d/error.h"
 #include "grabcut3d/grabcut3d_mesh.h"
+#include "grabcut3d/io.h"
 #include "grabcut3d/mesh_colours.h"
+#include "grabcut3d/mesh_conversion.h"
 #include "grabcut3d/mesh_graph.h"
 #include "grabcut3d/segmentation.h"
 #include "random_graphs.h"
@@ -105,6 +112,34 @@ TEST(ColourTerm, CostsLieInZeroToTheWeightAndFavourTheMatchingModel) {
   SurfaceGraph short_colours = graph;
   short_colours.colours.pop_back();
   EXPECT_THROW(computeColourTerm(short_colours, scene.red, region, parameters), Error);
+}
+
+TEST(ColourTerm, ParametersOutOfRangeAreNamed) {
+  auto message = [](const Parameters& p) {
+    try {
+      validateParameters(p);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  Parameters p;
+  EXPECT_EQ(message(p), "");
+  for (double bad :
+       {-1.0, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+    p.colour_weight = bad;
+    EXPECT_NE(message(p).find("colour_weight"), std::string::npos) << bad;
+  }
+  p.colour_weight = 2.0;
+  EXPECT_EQ(message(p), "");
+  for (int bad : {0, 17}) {
+    p.colour_components = bad;
+    EXPECT_NE(message(p).find("colour_components"), std::string::npos) << bad;
+  }
+  p.colour_components = 16;
+  EXPECT_EQ(message(p), "");
+  p.colour_weight = -1.0;
+  EXPECT_THROW(GrabCutSolver(flatScene().graph, p), Error);
 }
 
 // With the term, one cut still has the least energy of all labellings (the term included).
@@ -232,6 +267,15 @@ TEST(MeshColours, VertexColoursAreReadAndFacesAverageThem) {
   EXPECT_LT((read[0] - Eigen::Vector3f(10, 20, 30) / 255.0f).norm(), 1e-6);
 }
 
+TEST(MeshColours, AColouredPlyKeepsItsColoursThroughSaveAndLoad) {
+  const pcl::PolygonMesh mesh = colouredGrid();
+  const std::string path = ::testing::TempDir() + "grabcut3d_coloured_grid.ply";
+  saveMeshPLY(path, mesh);
+  const pcl::PolygonMesh loaded = loadMesh(path);
+  std::remove(path.c_str());
+  EXPECT_EQ(vertexColours(loaded.cloud), vertexColours(mesh.cloud));
+}
+
 TEST(ColourTerm, GrabCut3DMeshReadsVertexColoursInBothPaths) {
   auto mesh = std::make_shared<pcl::PolygonMesh>(colouredGrid());
   const MeshArrays arrays = testing::grid(30, 30);
@@ -265,6 +309,23 @@ TEST(ColourTerm, GrabCut3DMeshReadsVertexColoursInBothPaths) {
   EXPECT_EQ(red_found, 128);
   EXPECT_EQ(green_taken, 0);
   EXPECT_GT(mixed, 0);
+  // The same mesh as VTK polydata with RGB point scalars gives the same faces.
+  vtkSmartPointer<vtkPolyData> polydata = polyDataFromPolygonMesh(*mesh);
+  vtkNew<vtkUnsignedCharArray> rgb;
+  rgb->SetNumberOfComponents(3);
+  for (const Eigen::Vector3f& c : vertices) {
+    const Eigen::Vector3f bytes = (255.0f * c).array().round();
+    rgb->InsertNextTuple3(bytes.x(), bytes.y(), bytes.z());
+  }
+  polydata->GetPointData()->SetScalars(rgb);
+  ASSERT_EQ(vertexColours(polydata.Get()), vertices);
+  GrabCut3DMesh from_vtk;
+  from_vtk.setInputPolyData(polydata);
+  from_vtk.setBoxes({flatSceneBox()});
+  from_vtk.setParameters(flatSceneParameters(10.0));
+  pcl::PointIndices vtk_faces;
+  from_vtk.segment(vtk_faces);
+  EXPECT_EQ(vtk_faces.indices, region_faces.indices);
   // Off: geometry alone takes (nearly) all of F.
   region.setParameters(flatSceneParameters(0.0));
   region.segment(region_faces);

@@ -26,7 +26,8 @@ namespace grabcut3d {
 /// path restricts itself to the same set, so that both paths keep giving the same labels. At
 /// the first refinement the rest is the ring alone, the surroundings just outside the box (as
 /// 2D GrabCut's background starts as the pixels outside the rectangle); the faces that later
-/// leave F join it.
+/// leave F join it. With the component filter, a part's weight adds the colour's case for the
+/// object, max(excess, 0), to the geometric cost of calling it background.
 struct ColourTerm {
   std::vector<double> object_cost;      ///< per node: the cost of label 1 (0 outside F)
   std::vector<double> background_cost;  ///< per node: the cost of label 0 (0 outside F)
