@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "grabcut3d/box_prompt.h"
+#include "grabcut3d/colour_term.h"
 #include "grabcut3d/data_term.h"
 #include "grabcut3d/edge_weights.h"
 #include "grabcut3d/parameters.h"
@@ -24,7 +25,10 @@ struct SegmentationResult {
   std::int64_t object_nodes = 0;        ///< nodes labelled 1
   int iterations = 0;                   ///< graph-cut solves run
   bool converged = false;  ///< the last solve left the labels unchanged (else the cap stopped it)
-  double energy = 0.0;     ///< E(L) of the final labels under the last data term
+  /// The colour term took part in at least one cut (colour_weight > 0, the graph has colours,
+  /// and both F and the rest had colour samples).
+  bool colour_active = false;
+  double energy = 0.0;  ///< E(L) of the final labels under the last data term
   std::vector<double> energy_per_iteration;
   EdgeWeights weights;  ///< normalisers and per-link terms, for reports and tests
   StageTimings timings;
@@ -32,10 +36,12 @@ struct SegmentationResult {
 
 /// E(L) = sum_f U(l_f) + gamma * sum over undirected links with different labels of
 /// exp(-D / sigma_v), for the data term of `foreground` (F; the rest is B with cost K for
-/// the label 1, infinite by default).
+/// the label 1, infinite by default), plus the colour term's cost of each label of F when it
+/// is active.
 double segmentationEnergy(const SurfaceGraph& graph, const EdgeWeights& weights,
                           const DataTerm& data, const std::vector<std::uint8_t>& foreground,
-                          const std::vector<std::uint8_t>& labels, const Parameters& parameters);
+                          const std::vector<std::uint8_t>& labels, const Parameters& parameters,
+                          const ColourTerm& colour = {});
 
 /// The stateful solver: holds a graph and the parameters; each segment() call runs the
 /// iterative refinement from an initial foreground. Its flow graph is built once per call and
