@@ -36,4 +36,10 @@ for w in 0 0.25 0.5 1 2 4 8; do
       --colour-weight $w
   done
 done
-echo "evaluate.sh: tables in out/{osd,synthetic,psb}/summary.md, sweeps in out/*_sweep/sweep.md"
+# 4. the ablation: ours with each idea beyond the paper off in turn (docs/evaluation.md, "Ablation")
+ours=grabcut3d,grabcut3d_paper,grabcut3d_one_iteration,grabcut3d_without_visibility,grabcut3d_without_hole_bridge
+"$E" --suite osd --data $D/osd --out out/osd_ablation --ablation --jitter --methods $ours,grabcut3d_colour
+"$E" --suite synthetic --data data/synthetic --out out/synthetic_ablation --ablation --jitter --methods $ours
+"$E" --suite psb --data $D/psb --out out/psb_ablation --ablation --methods $ours
+echo "evaluate.sh: tables in out/{osd,synthetic,psb}/summary.md, sweeps in out/*_sweep/sweep.md,"
+echo "the ablation in out/*_ablation/summary.md"

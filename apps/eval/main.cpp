@@ -49,7 +49,10 @@ struct Learned {
 constexpr double kColourWeight = 1.0;
 
 // The comparison: every method on the protocol's box.
-std::vector<NamedMethod> protocolMethods(const std::string& suite, const Learned& learned) {
+// With `ablation`, also ours with each of its ideas beyond the paper switched off in turn (the
+// component filter itself is grabcut3d_paper, the refinement grabcut3d_one_iteration).
+std::vector<NamedMethod> protocolMethods(const std::string& suite, const Learned& learned,
+                                         bool ablation) {
   Parameters one_iteration;
   one_iteration.max_iterations = 1;
   Parameters paper;  // the paper's method: no component filter
@@ -61,6 +64,14 @@ std::vector<NamedMethod> protocolMethods(const std::string& suite, const Learned
                                       {"pcl_mincut", pclMinCut(learned.mincut)},
                                       {"pcl_lccp", pclLccp(learned.lccp)}};
   if (learned.ours_given) methods.push_back({"grabcut3d_given", grabcut3dMethod(learned.ours)});
+  if (ablation) {
+    Parameters without_visibility;
+    without_visibility.hidden_part_weight = 1.0;
+    Parameters without_hole_bridge;
+    without_hole_bridge.hole_bridge_links = 0.0;
+    methods.push_back({"grabcut3d_without_visibility", grabcut3dMethod(without_visibility)});
+    methods.push_back({"grabcut3d_without_hole_bridge", grabcut3dMethod(without_hole_bridge)});
+  }
   if (suite == "osd") {  // the suite with colour
     Parameters colour;   // the colour term at the weight the OSD learn frames chose
     colour.colour_weight = kColourWeight;
@@ -197,7 +208,7 @@ void writeSweep(const std::string& folder,
 
 int main(int argc, char** argv) try {
   std::string suite, data, out, method_list, images;
-  bool jitter = false, do_sweep = false, tune_peers = false;
+  bool jitter = false, do_sweep = false, tune_peers = false, ablation = false;
   Learned learned;
   std::vector<double> ours(7, NAN);
   po::options_description options(
@@ -213,6 +224,9 @@ int main(int argc, char** argv) try {
       "folders made by grabcut3d generate)")("out", po::value(&out), "output folder (created)")(
       "methods", po::value(&method_list), "comma-separated subset of the methods")(
       "jitter", po::bool_switch(&jitter), "also the fixed set of box jitters")(
+      "ablation", po::bool_switch(&ablation),
+      "also ours with each idea beyond the paper off in turn (grabcut3d_without_visibility, "
+      "grabcut3d_without_hole_bridge; grabcut3d_paper is ours without the component filter)")(
       "images", po::value(&images),
       "osd: write each case's frame with the prediction marked to this folder (created)")(
       "sweep", po::bool_switch(&do_sweep), "also ours' (gamma, sigma_u, sigma_v) grid, learn part")(
@@ -276,7 +290,7 @@ int main(int argc, char** argv) try {
   if (!images.empty()) std::filesystem::create_directories(images);
   Evaluator evaluator{suite, images, {}, {}};
   std::vector<NamedMethod> methods;
-  for (auto& m : protocolMethods(suite, learned))
+  for (auto& m : protocolMethods(suite, learned, ablation))
     if (selected(only, m.name)) methods.push_back(m);
   std::vector<NamedMethod> grid;
   if (do_sweep) grid = sweepMethods();
@@ -294,7 +308,10 @@ int main(int argc, char** argv) try {
         if (ours_or_floor && !c.depth.empty()) evaluator.run(c, m, "depth", c.depth);
         if ((ours_or_floor || m.name == "pcl_lccp") && m.name != "box_only" && !c.tight.empty())
           evaluator.run(c, m, "tight", c.tight);
-        if (jitter && (ours_or_floor || m.name == "pcl_lccp" || m.name == "pcl_mincut"))
+        // The ablation's variants get the jitters too: the visibility weight is about them.
+        const bool ablation_variant = m.name.rfind("grabcut3d_without_", 0) == 0;
+        if (jitter &&
+            (ours_or_floor || ablation_variant || m.name == "pcl_lccp" || m.name == "pcl_mincut"))
           for (std::size_t j = 0; j < jitters.size(); ++j)
             evaluator.run(
                 c, m, "jitter" + std::to_string(j),
