@@ -154,8 +154,11 @@ TEST(PlyReader, BrokenFilesAreNamed) {
       << message(truncated);
   writePly(truncated, "float", false, false, 40);
   EXPECT_NE(message(truncated).find("the face element"), std::string::npos);
+  // Cut into the vertices, the file is too short for the counts themselves: refused up front.
   writePly(truncated, "float", false, false, 60);
-  EXPECT_NE(message(truncated).find("the vertex element"), std::string::npos);
+  EXPECT_NE(message(truncated).find("truncated PLY: its header's counts need at least"),
+            std::string::npos)
+      << message(truncated);
 
   const std::string negative = temporaryPath("negative.ply");
   {
@@ -169,6 +172,31 @@ TEST(PlyReader, BrokenFilesAreNamed) {
   }
   EXPECT_NE(message(negative).find("list 'vertex_indices' has the count -1"), std::string::npos)
       << message(negative);
+
+  // Counts the file cannot hold are refused before anything is sized by them; an element
+  // without properties takes no bytes, whatever its count (found by fuzz_ply: a count of 7e10
+  // kept an instrumented build looping).
+  const std::string lies = temporaryPath("lies.ply");
+  std::ofstream(lies, std::ios::binary)
+      << "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
+         "property float y\nproperty float z\nelement face 2000000000\n"
+         "property list uchar int vertex_indices\nend_header\n"
+      << std::string(36, '\0');
+  EXPECT_NE(message(lies).find("truncated PLY: its header's counts need at least 2000000036 bytes"),
+            std::string::npos)
+      << message(lies);
+  const std::string empty_element = temporaryPath("empty_element.ply");
+  {
+    std::string text =
+        "ply\nformat binary_little_endian 1.0\nelement marker 77777777777\nelement vertex 3\n"
+        "property float x\nproperty float y\nproperty float z\nelement face 1\n"
+        "property list uchar int vertex_indices\nend_header\n";
+    text.append(36, '\0');
+    const unsigned char face[13] = {3, 0, 0, 0, 0, 1, 0, 0, 0, 2, 0, 0, 0};
+    text.append(reinterpret_cast<const char*>(face), sizeof face);
+    std::ofstream(empty_element, std::ios::binary) << text;
+  }
+  EXPECT_EQ(readBinaryPly(empty_element).polygons.size(), 1u);
 
   const std::string ascii = temporaryPath("ascii.ply");
   std::ofstream(ascii) << "ply\nformat ascii 1.0\nelement vertex 0\nend_header\n";

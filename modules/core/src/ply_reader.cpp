@@ -263,6 +263,25 @@ pcl::PolygonMesh readBinaryPly(const std::string& path) {
   if (!little && header.format != "binary_big_endian")
     throw Error(path + ": the direct PLY reader needs a binary file, this one is '" +
                 header.format + "'");
+  // The counts against the file size before anything is sized by them: every item takes at
+  // least its scalars and its lists' counts.
+  in.clear();
+  in.seekg(0, std::ios::end);
+  const double body_bytes = static_cast<double>(in.tellg()) - static_cast<double>(header.bytes);
+  double needed = 0;
+  for (const Element& element : header.elements) {
+    double item_bytes = 0;
+    for (const Property& property : element.properties)
+      item_bytes +=
+          static_cast<double>(sizeOf(property.is_list ? property.count_type : property.type));
+    needed += item_bytes * static_cast<double>(element.count);
+  }
+  if (needed > body_bytes) {
+    throw Error(path + ": truncated PLY: its header's counts need at least " +
+                std::to_string(static_cast<long long>(needed)) +
+                " bytes after the header, the file has " +
+                std::to_string(static_cast<long long>(body_bytes)));
+  }
   in.clear();
   in.seekg(static_cast<std::streamoff>(header.bytes));
   Cursor cursor(path, in, little != isHostLittleEndian());
@@ -352,7 +371,10 @@ pcl::PolygonMesh readBinaryPly(const std::string& path) {
         }
       }
       have_faces = true;
-    } else {
+    } else if (!element.properties.empty()) {
+      // An element without properties takes no bytes, however many items it claims: no loop
+      // over its count (a header claiming 7e10 of them kept an instrumented build busy for
+      // minutes; found by fuzz_ply).
       for (std::int64_t item = 0; item < element.count; ++item) {
         for (const Property& property : element.properties) cursor.skip(property, element, item);
       }
