@@ -26,8 +26,9 @@ int runSegment(const std::vector<std::string>& arguments) {
   po::options_description options(
       "usage: grabcut3d segment --mesh SCENE --prompt PROMPT.json --labels OUT.txt "
       "[--output OBJECT.ply] [--report REPORT.json]\n\n"
-      "Segments SCENE (.ply, .obj, .stl, .vtk, .vtp) with the boxes of PROMPT.json and writes\n"
-      "one line per face (1 object, 0 rest). Files are written whole or not at all.\n\noptions");
+      "Segments SCENE (.ply, .obj, .stl, .vtk, .vtp) with the boxes (and corrective clicks) of\n"
+      "PROMPT.json and writes one line per face (1 object, 0 rest). Files are written whole or\n"
+      "not at all.\n\noptions");
   options.add_options()("help,h", "show this help")("mesh", po::value(&mesh_path)->required(),
                                                     "scene mesh")(
       "prompt", po::value(&prompt_path)->required(), "prompt JSON with one or more boxes")(
@@ -43,7 +44,10 @@ int runSegment(const std::vector<std::string>& arguments) {
                           "data term scale")(
       "max-iterations",
       po::value(&parameters.max_iterations)->default_value(parameters.max_iterations),
-      "cap on refinement iterations");
+      "cap on refinement iterations")(
+      "click-radius",
+      po::value(&parameters.click_radius_links)->default_value(parameters.click_radius_links),
+      "radius of a click's disc, in median link lengths");
   if (!parseArguments(options, arguments)) return 0;
   validateParameters(parameters);
 
@@ -51,7 +55,8 @@ int runSegment(const std::vector<std::string>& arguments) {
   for (const std::string* path : {&labels_path, &output_path, &report_path}) {
     if (!path->empty()) requireWritableFilePath(*path);
   }
-  const std::vector<BoxPrompt> boxes = readPrompt(prompt_path);
+  const Prompt prompt = readPromptWithClicks(prompt_path);
+  const std::vector<BoxPrompt>& boxes = prompt.boxes;
   Stopwatch watch;
   auto mesh = std::make_shared<pcl::PolygonMesh>(loadMesh(mesh_path));
   const double load_seconds = watch.lap();
@@ -63,6 +68,7 @@ int runSegment(const std::vector<std::string>& arguments) {
   GrabCut3DMesh grabcut;
   grabcut.setInputMesh(mesh);
   grabcut.setBoxes(boxes);
+  grabcut.setClicks(prompt.clicks);
   grabcut.setParameters(parameters);
   pcl::PolygonMesh object;
   pcl::PointIndices object_faces;
@@ -76,6 +82,7 @@ int runSegment(const std::vector<std::string>& arguments) {
     // The library names the element ("mesh: face 12 ..."); the user needs the file too.
     const std::string message = error.what();
     if (message.rfind("mesh: ", 0) == 0) throw Error(mesh_path + ": " + message.substr(6));
+    if (message.rfind("click ", 0) == 0) throw Error(prompt_path + ": " + message);
     throw;
   }
   const double total_after_load = watch.lap();
@@ -89,6 +96,8 @@ int runSegment(const std::vector<std::string>& arguments) {
                            {"prompt", prompt_path},
                            {"faces", num_faces},
                            {"boxes", boxes.size()},
+                           {"clicks", prompt.clicks.size()},
+                           {"clicked_faces", grabcut.getClickedFaces()},
                            {"faces_in_boxes", result.initial_foreground},
                            {"object_faces", result.object_nodes},
                            {"iterations", result.iterations},
@@ -113,6 +122,7 @@ int runSegment(const std::vector<std::string>& arguments) {
 
   std::cout << std::fixed << std::setprecision(3);
   std::cout << "faces: " << num_faces << ", in the box(es): " << result.initial_foreground
+            << (prompt.clicks.empty() ? "" : ", clicks: " + std::to_string(prompt.clicks.size()))
             << ", object: " << result.object_nodes << ", iterations: " << result.iterations
             << (result.converged ? "" : " (cap reached)") << "\n";
   std::cout << "time: load " << load_seconds << " s, segmentation " << total_after_load << " s\n";

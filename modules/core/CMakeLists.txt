@@ -3,6 +3,7 @@
 grabcut3d_add_module(core
   SOURCES
     src/box_prompt.cpp
+    src/click_prompt.cpp
     src/box_region.cpp
     src/component_filter.cpp
     src/data_term.cpp

@@ -1,6 +1,7 @@
 grabcut3d_add_module(evaluation
   SOURCES
     src/binary_scores.cpp
+    src/click_simulation.cpp
     src/consistency_error.cpp
     src/contingency_table.cpp
     src/cut_discrepancy.cpp

@@ -2,6 +2,7 @@ grabcut3d_add_test(test_core
   SOURCES
     test_box_prompt.cpp
     test_box_region.cpp
+    test_click_prompt.cpp
     test_component_filter.cpp
     test_visibility.cpp
     test_data_term.cpp

@@ -57,6 +57,20 @@ TEST(ComponentFilter, KeepsThePartOfLargestWeight) {
   EXPECT_EQ(count(kept), 4);
 }
 
+TEST(ComponentFilter, KeepsThePartsOfObjectClicksToo) {
+  const SurfaceGraph graph = buildFaceGraph(testing::grid(8, 1));
+  // Three parts: 0-3, 6-7 and 10-15; the heaviest (10-15) is kept, and so is the part of the
+  // clicked face 7, but not 0-3; a click on a background face keeps nothing more.
+  std::vector<std::uint8_t> labels(graph.numNodes(), 0);
+  for (int f : {0, 1, 2, 3, 6, 7, 10, 11, 12, 13, 14, 15}) labels[f] = 1;
+  const std::vector<double> weight(graph.numNodes(), 1.0);
+  std::vector<std::uint8_t> kept = keepLargestComponent(graph, labels, weight, 0.0, {7, 8});
+  EXPECT_EQ(count(kept), 8);
+  EXPECT_TRUE(kept[6] && kept[7] && kept[12]);
+  EXPECT_FALSE(kept[0] || kept[8]);
+  EXPECT_THROW(keepLargestComponent(graph, labels, weight, 0.0, {-1}), Error);
+}
+
 TEST(ComponentFilter, TiesGoToThePartWithTheSmallestNode) {
   const SurfaceGraph graph = buildFaceGraph(testing::grid(8, 1));
   std::vector<std::uint8_t> labels(graph.numNodes(), 0);

@@ -22,6 +22,12 @@ Eigen::Vector3d PinholeCamera::centre() const {
   return -rotation.inverse() * world_to_camera.topRightCorner<3, 1>();
 }
 
+Eigen::Vector3d PinholeCamera::pixelDirection(const Eigen::Vector2d& pixel) const {
+  const Eigen::Vector3d in_camera((pixel.x() - cx) / fx, (pixel.y() - cy) / fy, 1.0);
+  const Eigen::Matrix3d rotation = world_to_camera.topLeftCorner<3, 3>();
+  return (rotation.inverse() * in_camera).normalized();
+}
+
 bool BoxPrompt::contains(const Eigen::Vector3d& world_point) const {
   const Eigen::Vector3d c = camera.toCamera(world_point);
   if (!(c.z() > 0.0)) return false;
@@ -31,9 +37,7 @@ bool BoxPrompt::contains(const Eigen::Vector3d& world_point) const {
          pixel.y() <= rect.v_max;
 }
 
-void validateBoxPrompt(const BoxPrompt& box, std::size_t index) {
-  const std::string where = "box " + std::to_string(index) + ": ";
-  const PinholeCamera& camera = box.camera;
+void validateCamera(const PinholeCamera& camera, const std::string& where) {
   if (camera.width <= 0 || camera.height <= 0) {
     throw Error(where + "camera width and height must be positive, got " +
                 std::to_string(camera.width) + " x " + std::to_string(camera.height));
@@ -57,6 +61,12 @@ void validateBoxPrompt(const BoxPrompt& box, std::size_t index) {
     throw Error(where + "world_to_camera is singular (its 3x3 part has determinant " +
                 std::to_string(determinant) + ")");
   }
+}
+
+void validateBoxPrompt(const BoxPrompt& box, std::size_t index) {
+  const std::string where = "box " + std::to_string(index) + ": ";
+  const PinholeCamera& camera = box.camera;
+  validateCamera(camera, where);
   const PixelRect& r = box.rect;
   if (!(std::isfinite(r.u_min) && std::isfinite(r.u_max) && std::isfinite(r.v_min) &&
         std::isfinite(r.v_max))) {

@@ -82,7 +82,8 @@ class NearbyNodes {
 std::vector<std::uint8_t> keepLargestComponent(const SurfaceGraph& graph,
                                                const std::vector<std::uint8_t>& labels,
                                                const std::vector<double>& weight,
-                                               double hole_bridge) {
+                                               double hole_bridge,
+                                               const std::vector<std::int32_t>& always_keep) {
   const std::int32_t n = graph.numNodes();
   const std::vector<double>& node_weight = weight.empty() ? graph.areas : weight;
   if (labels.size() != static_cast<std::size_t>(n) || node_weight.size() != labels.size()) {
@@ -108,6 +109,10 @@ std::vector<std::uint8_t> keepLargestComponent(const SurfaceGraph& graph,
   });
   std::vector<std::uint8_t> keep_part(parts, 0);
   keep_part[order.front()] = 1;
+  for (std::int32_t i : always_keep) {
+    if (i < 0 || i >= n) throw Error("component filter: node " + std::to_string(i) + " to keep");
+    if (part[i] >= 0) keep_part[part[i]] = 1;
+  }
 
   if (hole_bridge > 0.0 && parts > 1) {
     std::vector<std::int32_t> piece;  // the graph's own connected pieces, labels ignored
@@ -121,11 +126,14 @@ std::vector<std::uint8_t> keepLargestComponent(const SurfaceGraph& graph,
       if (graph.degree(i) < 3) border_of[part[i]].push_back(i);
     }
     NearbyNodes nearby(graph.positions, hole_bridge);
-    for (std::int32_t i : border_of[order.front()]) nearby.add(i);
     // Each other piece offers its heaviest part, which is kept once it comes near a kept one.
     std::vector<std::int32_t> candidates;
     std::vector<std::uint8_t> piece_offered(pieces, 0);
-    piece_offered[piece_of[order.front()]] = 1;
+    for (std::int32_t p = 0; p < parts; ++p) {
+      if (!keep_part[p]) continue;
+      for (std::int32_t i : border_of[p]) nearby.add(i);
+      piece_offered[piece_of[p]] = 1;
+    }
     for (std::int32_t p : order) {
       std::uint8_t& offered = piece_offered[piece_of[p]];
       if (!offered) candidates.push_back(p), offered = 1;

@@ -17,6 +17,7 @@
 #include "grabcut3d/error.h"
 #include "mesh_errors.h"
 #include "mesh_view_access.h"
+#include "polygon_geometry.h"
 
 namespace grabcut3d {
 
@@ -201,6 +202,27 @@ MeshArrays toMeshArrays(const MeshView& view) {
     }
   });
   return arrays;
+}
+
+Eigen::Vector3d faceCentroid(const MeshView& view, std::int64_t face) {
+  if (face < 0 || face >= view.num_faces) {
+    throw Error("mesh: face " + std::to_string(face) + " of a mesh of " +
+                std::to_string(view.num_faces) + " faces");
+  }
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  detail::visitMeshView(view, [&](const auto& points, const auto& faces) {
+    const std::int64_t size = faces.size(face);
+    if (size < 3) detail::throwTooFewCorners(face, size);
+    const auto corners = faces.corners(face);
+    for (std::int64_t k = 0; k < size; ++k) {
+      const std::int64_t v = corners[k];
+      if (v < 0 || v >= view.num_points) detail::throwVertexOutOfRange(face, v, view.num_points);
+    }
+    centroid = detail::polygonCentroid(size, [&](std::int64_t k) -> Eigen::Vector3d {
+      return points[corners[k]].template cast<double>();
+    });
+  });
+  return centroid;
 }
 
 VertexScan scanVertices(const MeshView& view) {

@@ -28,6 +28,8 @@ void validateParameters(const Parameters& p) {
           p.hole_bridge_links, "a finite value >= 0");
   require(p.hidden_part_weight >= 0.0 && p.hidden_part_weight <= 1.0, "hidden_part_weight",
           p.hidden_part_weight, "a value in [0, 1]");
+  require(std::isfinite(p.click_radius_links) && p.click_radius_links >= 0.0, "click_radius_links",
+          p.click_radius_links, "a finite value >= 0");
   require(p.max_iterations >= 1 && p.max_iterations <= 1000, "max_iterations", p.max_iterations,
           "an integer in [1, 1000]");
 }

@@ -75,6 +75,34 @@ class PromptParser {
     return camera;
   }
 
+  std::vector<Click> clicks(const json& document) const {
+    std::vector<Click> out;
+    if (!document.is_object()) return out;
+    const auto found = document.find("clicks");
+    if (found == document.end() || found->is_null()) return out;
+    if (!found->is_array()) fail("clicks", "expected an array of clicks");
+    for (std::size_t c = 0; c < found->size(); ++c) {
+      const json& entry = (*found)[c];
+      const std::string where = "clicks[" + std::to_string(c) + "]";
+      Click click;
+      click.camera = camera(member(entry, where, "camera"), where + ".camera");
+      const auto pixel = numbers(member(entry, where, "pixel"), where + ".pixel", 2);
+      click.pixel = {pixel[0], pixel[1]};
+      const json& object = member(entry, where, "object");
+      if (!object.is_boolean())
+        fail(where + ".object", "expected true (object) or false (background), got " +
+                                    std::string(object.type_name()));
+      click.object = object.get<bool>();
+      try {
+        validateClick(click, c);
+      } catch (const Error& error) {
+        throw Error(source_ + ": " + error.what());
+      }
+      out.push_back(click);
+    }
+    return out;
+  }
+
   std::vector<BoxPrompt> prompt(const json& document) const {
     const json& boxes = member(document, "top level", "boxes");
     if (!boxes.is_array()) fail("boxes", "expected an array of boxes");
@@ -107,7 +135,7 @@ class PromptParser {
 
 }  // namespace
 
-std::vector<BoxPrompt> parsePrompt(const std::string& text, const std::string& source) {
+Prompt parsePromptWithClicks(const std::string& text, const std::string& source) {
   json document;
   try {
     document = json::parse(text);
@@ -115,40 +143,68 @@ std::vector<BoxPrompt> parsePrompt(const std::string& text, const std::string& s
     // parse_error, and out_of_range for numbers beyond double (found by fuzzing: "9e914").
     throw Error(source + ": malformed JSON (" + error.what() + ")");
   }
-  return PromptParser(source).prompt(document);
+  const PromptParser parser(source);
+  Prompt prompt;
+  prompt.boxes = parser.prompt(document);
+  prompt.clicks = parser.clicks(document);
+  return prompt;
 }
 
-std::vector<BoxPrompt> readPrompt(const std::string& path) {
+std::vector<BoxPrompt> parsePrompt(const std::string& text, const std::string& source) {
+  return parsePromptWithClicks(text, source).boxes;
+}
+
+Prompt readPromptWithClicks(const std::string& path) {
   requireReadableFile(path);
   std::ifstream in(path, std::ios::binary);
   std::stringstream text;
   text << in.rdbuf();
-  return parsePrompt(text.str(), path);
+  return parsePromptWithClicks(text.str(), path);
 }
 
-std::string promptToJson(const std::vector<BoxPrompt>& boxes) {
+std::vector<BoxPrompt> readPrompt(const std::string& path) {
+  return readPromptWithClicks(path).boxes;
+}
+
+namespace {
+
+json cameraToJson(const PinholeCamera& camera) {
+  json out = {{"width", camera.width}, {"height", camera.height}, {"fx", camera.fx},
+              {"fy", camera.fy},       {"cx", camera.cx},         {"cy", camera.cy}};
+  json matrix = json::array();
+  for (int r = 0; r < 4; ++r) {
+    matrix.push_back({camera.world_to_camera(r, 0), camera.world_to_camera(r, 1),
+                      camera.world_to_camera(r, 2), camera.world_to_camera(r, 3)});
+  }
+  out["world_to_camera"] = matrix;
+  return out;
+}
+
+}  // namespace
+
+std::string promptToJson(const std::vector<BoxPrompt>& boxes, const std::vector<Click>& clicks) {
   json document;
   document["boxes"] = json::array();
   for (const BoxPrompt& box : boxes) {
-    json camera = {{"width", box.camera.width}, {"height", box.camera.height},
-                   {"fx", box.camera.fx},       {"fy", box.camera.fy},
-                   {"cx", box.camera.cx},       {"cy", box.camera.cy}};
-    json matrix = json::array();
-    for (int r = 0; r < 4; ++r) {
-      matrix.push_back({box.camera.world_to_camera(r, 0), box.camera.world_to_camera(r, 1),
-                        box.camera.world_to_camera(r, 2), box.camera.world_to_camera(r, 3)});
-    }
-    camera["world_to_camera"] = matrix;
-    json entry = {{"camera", camera},
+    json entry = {{"camera", cameraToJson(box.camera)},
                   {"rect", {box.rect.u_min, box.rect.v_min, box.rect.u_max, box.rect.v_max}}};
     if (box.depth) entry["depth"] = {box.depth->first, box.depth->second};
     document["boxes"].push_back(entry);
   }
+  if (!clicks.empty()) {
+    document["clicks"] = json::array();
+    for (const Click& click : clicks) {
+      document["clicks"].push_back({{"camera", cameraToJson(click.camera)},
+                                    {"pixel", {click.pixel.x(), click.pixel.y()}},
+                                    {"object", click.object}});
+    }
+  }
   return document.dump(2) + "\n";
 }
 
-void writePrompt(const std::string& path, const std::vector<BoxPrompt>& boxes) {
-  writeTextFileAtomically(path, promptToJson(boxes));
+void writePrompt(const std::string& path, const std::vector<BoxPrompt>& boxes,
+                 const std::vector<Click>& clicks) {
+  writeTextFileAtomically(path, promptToJson(boxes, clicks));
 }
 
 }  // namespace grabcut3d

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "grabcut3d/click_prompt.h"
 #include "grabcut3d/component_filter.h"
 #include "grabcut3d/error.h"
 #include "grabcut3d/max_flow.h"
@@ -56,11 +57,20 @@ class FlowNetwork {
   }
 
   /// Terminal capacities for the data term of F: cutting source->f pays U(0) of F faces,
-  /// cutting f->sink pays the label 1 (K on B, the links into fixed background on F).
-  void setDataTerm(const DataTerm& data, const std::vector<std::uint8_t>& foreground) {
+  /// cutting f->sink pays the label 1 (K on B, the links into fixed background on F). Clicked
+  /// nodes (`constraints`, empty or -1: free) are tied to their terminal by an infinite
+  /// capacity: 1 to the source (they are in F), 0 to the sink.
+  void setDataTerm(const DataTerm& data, const std::vector<std::uint8_t>& foreground,
+                   const std::vector<std::int8_t>& constraints) {
+    constexpr double kInfinity = std::numeric_limits<double>::infinity();
     for (std::size_t v = 0; v < graph_node_.size(); ++v) {
       const std::int32_t i = graph_node_[v];
-      if (foreground[i]) {
+      const std::int8_t forced = constraints.empty() ? -1 : constraints[i];
+      if (forced == 1) {
+        flow_.setTerminalCapacities(static_cast<int>(v), kInfinity, boundary_capacity_[v]);
+      } else if (forced == 0) {
+        flow_.setTerminalCapacities(static_cast<int>(v), 0.0, kInfinity);
+      } else if (foreground[i]) {
         flow_.setTerminalCapacities(static_cast<int>(v), data.background_cost[i],
                                     boundary_capacity_[v]);
       } else {
@@ -136,12 +146,7 @@ GrabCutSolver::GrabCutSolver(std::shared_ptr<const SurfaceGraph> graph,
 GrabCutSolver::~GrabCutSolver() = default;
 
 SegmentationResult GrabCutSolver::segment(const std::vector<BoxPrompt>& boxes) const {
-  Stopwatch watch;
-  const std::vector<std::uint8_t> inside = insideAllFrusta(graph_->positions, boxes);
-  const double frustum_seconds = watch.lap();
-  SegmentationResult result = segment(inside, boxes);
-  result.timings.insert(result.timings.begin(), {"frustum", frustum_seconds});
-  return result;
+  return segment(boxes, {});
 }
 
 SegmentationResult GrabCutSolver::segment(
@@ -151,6 +156,22 @@ SegmentationResult GrabCutSolver::segment(
 
 SegmentationResult GrabCutSolver::segment(const std::vector<std::uint8_t>& initial_foreground,
                                           const std::vector<BoxPrompt>& boxes) const {
+  return segment(initial_foreground, boxes, {});
+}
+
+SegmentationResult GrabCutSolver::segment(const std::vector<BoxPrompt>& boxes,
+                                          const std::vector<ClickSeed>& clicks) const {
+  Stopwatch watch;
+  const std::vector<std::uint8_t> inside = insideAllFrusta(graph_->positions, boxes);
+  const double frustum_seconds = watch.lap();
+  SegmentationResult result = segment(inside, boxes, clicks);
+  result.timings.insert(result.timings.begin(), {"frustum", frustum_seconds});
+  return result;
+}
+
+SegmentationResult GrabCutSolver::segment(const std::vector<std::uint8_t>& initial_foreground,
+                                          const std::vector<BoxPrompt>& boxes,
+                                          const std::vector<ClickSeed>& clicks) const {
   const SurfaceGraph& graph = *graph_;
   if (initial_foreground.size() != static_cast<std::size_t>(graph.numNodes())) {
     throw Error("segment: the initial foreground has " + std::to_string(initial_foreground.size()) +
@@ -159,13 +180,28 @@ SegmentationResult GrabCutSolver::segment(const std::vector<std::uint8_t>& initi
   SegmentationResult result;
   result.initial_foreground = countSet(initial_foreground);
   Stopwatch watch;
+  // The box's F alone sets the normalisers and the sampling distance: clicks change neither.
   result.weights = computeEdgeWeights(graph, parameters_, initial_foreground);
   result.timings.emplace_back("weights", watch.lap());
-  FlowNetwork network(graph, result.weights, initial_foreground, parameters_);
+  const double link_length = parameters_.keep_largest_component || !clicks.empty()
+                                 ? medianLinkLength(graph, initial_foreground)
+                                 : 0.0;
+  // Clicks: their discs join F (object) or leave it (background), and stay tied to their label.
+  std::vector<std::int8_t> constraints;
+  std::vector<std::int32_t> object_clicks;
+  std::vector<std::uint8_t> foreground = initial_foreground;
+  if (!clicks.empty()) {
+    constraints = clickConstraints(graph, clicks, parameters_.click_radius_links * link_length);
+    for (std::size_t i = 0; i < constraints.size(); ++i) {
+      if (constraints[i] < 0) continue;
+      foreground[i] = static_cast<std::uint8_t>(constraints[i]);
+      if (constraints[i] == 1) object_clicks.push_back(static_cast<std::int32_t>(i));
+    }
+    result.timings.emplace_back("clicks", watch.lap());
+  }
+  FlowNetwork network(graph, result.weights, foreground, parameters_);
   result.timings.emplace_back("graph_build", watch.lap());
 
-  const double link_length =
-      parameters_.keep_largest_component ? medianLinkLength(graph, initial_foreground) : 0.0;
   const double hole_bridge = parameters_.hole_bridge_links * link_length;
   // Parts are weighed by the data term's cost, the faces the box cameras cannot see less.
   std::vector<double> hidden_factor;
@@ -179,10 +215,9 @@ SegmentationResult GrabCutSolver::segment(const std::vector<std::uint8_t>& initi
   }
   std::vector<double> part_weight;
   double data_seconds = 0.0, flow_seconds = 0.0, filter_seconds = 0.0;
-  std::vector<std::uint8_t> foreground = initial_foreground;
   while (result.iterations < parameters_.max_iterations) {
     const DataTerm data = computeDataTerm(graph, result.weights, foreground, parameters_);
-    network.setDataTerm(data, foreground);
+    network.setDataTerm(data, foreground, constraints);
     network.setWarmStart(data);
     data_seconds += watch.lap();
     network.solve();
@@ -191,8 +226,12 @@ SegmentationResult GrabCutSolver::segment(const std::vector<std::uint8_t>& initi
     if (parameters_.keep_largest_component) {
       part_weight = data.background_cost;
       for (std::size_t i = 0; i < hidden_factor.size(); ++i) part_weight[i] *= hidden_factor[i];
-      labels = keepLargestComponent(graph, labels, part_weight, hole_bridge);
+      labels = keepLargestComponent(graph, labels, part_weight, hole_bridge, object_clicks);
     }
+    // The cut and the filter keep the clicked labels already (infinite capacities, the parts of
+    // object clicks kept); this makes it hold by construction.
+    for (std::size_t i = 0; i < constraints.size(); ++i)
+      if (constraints[i] >= 0) labels[i] = static_cast<std::uint8_t>(constraints[i]);
     filter_seconds += watch.lap();
     ++result.iterations;
     result.energy =

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -26,7 +27,15 @@ struct PinholeCamera {
   Eigen::Vector2d project(const Eigen::Vector3d& camera_point) const;
   /// The camera centre in world coordinates.
   Eigen::Vector3d centre() const;
+  /// The world direction (unit length) of the ray from centre() through a pixel: the points
+  /// centre() + t * direction, t > 0, are the points in front of the camera that project to it.
+  Eigen::Vector3d pixelDirection(const Eigen::Vector2d& pixel) const;
 };
+
+/// Throws grabcut3d::Error with `where` (e.g. "box 0: ") before the first invalid field: image
+/// size, focal lengths, principal point, a non-finite or singular world_to_camera (its last row
+/// must be 0 0 0 1).
+void validateCamera(const PinholeCamera& camera, const std::string& where);
 
 /// A pixel rectangle [u_min, u_max] x [v_min, v_max], bounds included.
 struct PixelRect {

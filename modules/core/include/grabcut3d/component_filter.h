@@ -21,6 +21,10 @@ namespace grabcut3d {
 /// separation is evidence, a hole is not; and where a box cuts a surface the faces at the cut
 /// keep their links (to the ring of the box region), so they are no border.
 ///
+/// `always_keep` (node indices, e.g. the faces of object clicks): the parts holding any of them
+/// are kept too, besides the heaviest (and bridge to other pieces like it), so the filter never
+/// drops a node the user marked as object.
+///
 /// Why: the energy calls object anything the cut can enclose along concave creases, so besides
 /// the target it can pick up pockets of other things that lie in the box, such as the inside
 /// of a neighbouring cup or the strip of a neighbour's chamfered crease. The user drew the box
@@ -32,7 +36,8 @@ namespace grabcut3d {
 std::vector<std::uint8_t> keepLargestComponent(const SurfaceGraph& graph,
                                                const std::vector<std::uint8_t>& labels,
                                                const std::vector<double>& weight = {},
-                                               double hole_bridge = 0.0);
+                                               double hole_bridge = 0.0,
+                                               const std::vector<std::int32_t>& always_keep = {});
 
 /// The median length (geodesic) of the links with an end in `nodes` (one flag per node; empty:
 /// all links), 0 when there is none: the sampling distance of the surface, the unit of

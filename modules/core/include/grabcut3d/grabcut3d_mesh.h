@@ -9,6 +9,8 @@
 #include <vtkSmartPointer.h>
 
 #include "grabcut3d/box_prompt.h"
+#include "grabcut3d/box_region.h"
+#include "grabcut3d/click_prompt.h"
 #include "grabcut3d/mesh_graph.h"
 #include "grabcut3d/mesh_view.h"
 #include "grabcut3d/parameters.h"
@@ -57,6 +59,25 @@ class GrabCut3DMesh {
   void setBoxes(const std::vector<BoxPrompt>& boxes) { boxes_ = boxes; }
   const std::vector<BoxPrompt>& getBoxes() const { return boxes_; }
 
+  /// Corrective clicks after the boxes (click_prompt.h): each picks the face its pixel's ray
+  /// hits first, and that face with its geodesic disc (Parameters::click_radius_links) takes the
+  /// click's label in the next segment() (GrabCutSolver::segment with clicks). A click whose ray
+  /// hits no face makes segment() throw Error naming the click ("click 2: ..."). Clicks need a
+  /// mesh input (setInputMesh, setInputPolyData): a user's graph has no faces to pick.
+  ///
+  /// The graph is kept between segment() calls: with the boxes unchanged, adding a click reuses
+  /// the box region's graph (or the whole graph) and only runs the cut again. A click whose disc
+  /// reaches beyond F (an object click outside every frustum, say) still gets its label: the
+  /// faces within the disc's radius of it (facesNear) join the region with their one-ring, so
+  /// the region's graph is rebuilt once for it; those faces stay outside F but for the disc,
+  /// which joins F (object) or stays fixed background. The labels are those of the whole graph.
+  void setClicks(const std::vector<Click>& clicks) { clicks_ = clicks; }
+  const std::vector<Click>& getClicks() const { return clicks_; }
+  /// The face each click hit in the last segment(), in click order.
+  const std::vector<std::int64_t>& getClickedFaces() const { return clicked_faces_; }
+  /// true when the last segment() reused the graph the one before it built.
+  bool getGraphReused() const { return graph_reused_; }
+
   void setParameters(const Parameters& parameters) { parameters_ = parameters; }
   const Parameters& getParameters() const { return parameters_; }
 
@@ -88,6 +109,19 @@ class GrabCut3DMesh {
   void run();
   void runOnBoxRegion();
   void prepareInput();
+  void pickClicks();
+
+  // The last box region and its graph, kept while the boxes stay the same.
+  struct RegionCache {
+    bool valid = false;
+    std::vector<BoxPrompt> boxes;
+    std::vector<std::int32_t> frustum_faces;  // F, increasing
+    std::vector<std::int32_t> extra_faces;    // faces around clicks beyond F, increasing
+    BoxRegion region;                         // of F and the extra faces; foreground = F
+    std::vector<std::uint8_t> covered;        // per region face: in F or the extra faces
+    std::shared_ptr<const SurfaceGraph> graph;
+    double link_length = 0.0;  // medianLinkLength over F
+  };
 
   pcl::PolygonMesh::ConstPtr mesh_;
   vtkSmartPointer<vtkPolyData> polydata_;
@@ -97,6 +131,10 @@ class GrabCut3DMesh {
   bool graph_from_user_ = false;
   bool restrict_to_box_region_ = true;
   std::vector<BoxPrompt> boxes_;
+  std::vector<Click> clicks_;
+  std::vector<std::int64_t> clicked_faces_;
+  bool graph_reused_ = false;
+  RegionCache region_cache_;
   Parameters parameters_;
   MeshTopologyReport topology_;
   StageTimings input_timings_;  // ingestion (and a whole graph), reported with the next result

@@ -66,6 +66,10 @@ MeshView viewOfMeshArrays(const MeshArrays& mesh);
 /// face when a corner index lies outside the vertices.
 MeshArrays toMeshArrays(const MeshView& view);
 
+/// The centroid of one face of the view, the number buildFaceGraph gives it as a node position.
+/// Throws Error for a face out of range, of fewer than 3 corners or with a corner out of range.
+Eigen::Vector3d faceCentroid(const MeshView& view, std::int64_t face);
+
 /// What a pass over every vertex finds: the largest coordinate magnitude, and the first vertex
 /// with a non-finite coordinate after rounding to float (-1 if none).
 struct VertexScan {

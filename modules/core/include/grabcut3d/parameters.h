@@ -45,6 +45,12 @@ struct Parameters {
   /// behind it. 1 weighs all alike; 0.25 was fixed on the synthetic learn scenes' jittered
   /// boxes (docs/parameters.md).
   double hidden_part_weight = 0.25;
+  /// Corrective clicks (click_prompt.h): the radius of the geodesic disc around a clicked face
+  /// that takes the click's label, in median link lengths of the box's F (the sampling distance
+  /// of the surface; medianLinkLength). 3 makes a disc of a few dozen faces on a mesh of even
+  /// triangles: enough to anchor the label, small enough to stay on the clicked object. 0: the
+  /// clicked face alone.
+  double click_radius_links = 3.0;
 };
 
 /// Throws grabcut3d::Error naming the first parameter out of its range.

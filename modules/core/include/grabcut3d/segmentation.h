@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "grabcut3d/box_prompt.h"
+#include "grabcut3d/click_prompt.h"
 #include "grabcut3d/data_term.h"
 #include "grabcut3d/edge_weights.h"
 #include "grabcut3d/parameters.h"
@@ -53,6 +54,19 @@ class GrabCutSolver {
                              const std::vector<BoxPrompt>& boxes) const;
   /// F from the boxes' frusta (node positions), then segment(F).
   SegmentationResult segment(const std::vector<BoxPrompt>& boxes) const;
+  /// With corrective clicks resolved to nodes (click_prompt.h): each click's geodesic disc of
+  /// Parameters::click_radius_links median link lengths (of F's links) takes the click's label,
+  /// the clicked node itself always (clickConstraints). The discs of object clicks join F, those
+  /// of background clicks leave it; in every refinement iteration the constrained nodes are tied
+  /// to their terminal by an infinite capacity, and the component filter keeps the parts
+  /// holding object clicks besides the heaviest. The normalisers, the filter's scales and the
+  /// visibility test still come from the boxes' F alone. The graph is the solver's: a new
+  /// click is one more call on the same solver.
+  SegmentationResult segment(const std::vector<std::uint8_t>& initial_foreground,
+                             const std::vector<BoxPrompt>& boxes,
+                             const std::vector<ClickSeed>& clicks) const;
+  SegmentationResult segment(const std::vector<BoxPrompt>& boxes,
+                             const std::vector<ClickSeed>& clicks) const;
 
   const Parameters& parameters() const { return parameters_; }
   const SurfaceGraph& graph() const { return *graph_; }

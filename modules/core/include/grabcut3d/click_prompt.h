@@ -1,0 +1,60 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "grabcut3d/box_prompt.h"
+#include "grabcut3d/mesh_view.h"
+#include "grabcut3d/surface_graph.h"
+
+namespace grabcut3d {
+
+/// A corrective click after the box: a pixel of a camera (the same pinhole model as the boxes')
+/// on the object (object = true) or on the background. The face hit first by the ray through the
+/// pixel, and the faces within a small geodesic disc around it, become hard constraints:
+/// label 1 for an object click, label 0 for a background click.
+struct Click {
+  PinholeCamera camera;
+  Eigen::Vector2d pixel{0.0, 0.0};
+  bool object = true;
+};
+
+/// Throws grabcut3d::Error naming the click (by index) and the field that is invalid: the camera
+/// (as validateBoxPrompt checks it) or a pixel that is not finite or lies outside the image
+/// [0, width] x [0, height].
+void validateClick(const Click& click, std::size_t index = 0);
+
+/// The face of `view` the ray through the click's pixel hits first (the nearest hit in front
+/// of the camera, not any hit; polygons are fan-triangulated, both sides count), -1 when the
+/// ray hits none. Ties in distance go to the smaller face index. Corners out of range are
+/// skipped here (the graph builder reports them).
+std::int64_t pickFace(const MeshView& view, const Click& click);
+
+/// The faces of `view` whose centroid lies within `radius` of `point` (increasing indices):
+/// every face of a geodesic disc of that radius around a face at `point` is among them, since a
+/// link's geodesic is never shorter than the distance between the centroids it joins.
+std::vector<std::int32_t> facesNear(const MeshView& view, const Eigen::Vector3d& point,
+                                    double radius);
+
+/// A click resolved to a node of a SurfaceGraph (a face of a mesh's face graph).
+struct ClickSeed {
+  std::int32_t node = 0;
+  bool object = true;
+};
+
+/// The nodes within geodesic distance `radius` of `centre` (shortest paths over the links'
+/// geodesic lengths), increasing; the centre always.
+std::vector<std::int32_t> geodesicDisc(const SurfaceGraph& graph, std::int32_t centre,
+                                       double radius);
+
+/// Label constraints per node, from clicks: -1 free, 0 forced background, 1 forced object.
+/// Each seed's geodesic disc of `radius` takes the seed's label, in order (a later click's disc
+/// overrides an earlier one's); then every clicked node itself takes its click's label (the
+/// later of two clicks on one node wins), so a clicked node always has its own label. Throws
+/// Error naming the seed when its node is out of range.
+std::vector<std::int8_t> clickConstraints(const SurfaceGraph& graph,
+                                          const std::vector<ClickSeed>& seeds, double radius);
+
+}  // namespace grabcut3d
