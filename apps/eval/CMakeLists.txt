@@ -1,4 +1,5 @@
 add_executable(grabcut3d_eval
+  click_protocol.cpp
   main.cpp
   method_grabcut3d.cpp
   method_pcl_grabcut.cpp

@@ -13,6 +13,7 @@
 #include <pcl/console/print.h>
 #include <boost/program_options.hpp>
 
+#include "click_protocol.h"
 #include "grabcut3d/binary_scores.h"
 #include "grabcut3d/error.h"
 #include "grabcut3d/io.h"
@@ -190,13 +191,16 @@ void writeSweep(const std::string& folder,
 int main(int argc, char** argv) try {
   std::string suite, data, out, method_list, images;
   bool jitter = false, do_sweep = false, tune_peers = false;
+  int clicks = 0;
+  Parameters click_parameters;
   Learned learned;
   std::vector<double> ours(6, NAN);
   po::options_description options(
       "usage: grabcut3d_eval --suite synthetic|osd|psb --data DIR --out OUTDIR [--methods LIST] "
-      "[--jitter] [--sweep] [--tune-peers]\n\n"
+      "[--jitter] [--sweep] [--tune-peers] [--clicks [N]]\n\n"
       "Writes OUTDIR/cases.csv, cases.json, summary.json, summary.md, iou_sorted.png (psb also\n"
-      "models.csv, models.json; --sweep/--tune-peers sweep.csv, sweep.md). Progress on stderr.\n"
+      "models.csv, models.json; --sweep/--tune-peers sweep.csv, sweep.md; --clicks clicks.csv,\n"
+      "clicks.json, clicks.md). Progress on stderr.\n"
       "docs/evaluation.md defines the protocols.\n\noptions");
   options.add_options()("help,h", "show this help")("suite", po::value(&suite),
                                                     "synthetic, osd or psb")(
@@ -209,6 +213,12 @@ int main(int argc, char** argv) try {
       "osd: write each case's frame with the prediction marked to this folder (created)")(
       "sweep", po::bool_switch(&do_sweep), "also ours' (gamma, sigma_u, sigma_v) grid, learn part")(
       "tune-peers", po::bool_switch(&tune_peers), "also the peers' parameter grids, learn part")(
+      "clicks", po::value(&clicks)->implicit_value(5),
+      "synthetic, osd: also the corrective-click protocol, up to N clicks (default 5) after "
+      "the box")("click-radius",
+                 po::value(&click_parameters.click_radius_links)
+                     ->default_value(click_parameters.click_radius_links),
+                 "with --clicks: the click disc's radius in median link lengths")(
       "gamma", po::value(&ours[0]), "grabcut3d_given: gamma (default the library's)")(
       "sigma-u", po::value(&ours[1]), "grabcut3d_given: sigma_u")("sigma-v", po::value(&ours[2]),
                                                                   "grabcut3d_given: sigma_v")(
@@ -252,6 +262,10 @@ int main(int argc, char** argv) try {
     }
   }
   validateParameters(learned.ours);
+  validateParameters(click_parameters);
+  if (clicks < 0 || clicks > 50) throw Error("--clicks must lie in [1, 50]");
+  if (clicks > 0 && suite == "psb")
+    throw Error("--clicks: the click protocol runs on the synthetic and osd suites only");
   std::set<std::string> only;
   {
     std::stringstream list(method_list);
@@ -272,6 +286,7 @@ int main(int argc, char** argv) try {
   if (tune_peers)
     for (auto& m : tunePeerMethods()) grid.push_back(m);
   const std::vector<Jitter> jitters = jitterSet();
+  std::vector<ClickCaseRow> click_rows;
 
   auto runCases = [&](const std::vector<Case>& cases) {
     for (const Case& c : cases) {
@@ -288,6 +303,19 @@ int main(int argc, char** argv) try {
             evaluator.run(
                 c, m, "jitter" + std::to_string(j),
                 {jitterBox(c.box.front(), jitters[j].du, jitters[j].dv, jitters[j].scale)});
+      }
+      if (clicks > 0) {
+        const Scene& scene = *c.scene;
+        click_rows.push_back(runClickProtocol(
+            c, click_parameters, clicks, [&](const std::vector<std::uint8_t>& labels) {
+              return scoreBinary(scoringMask(scene, Prediction{labels, {}}), c.truth).iou();
+            }));
+        const ClickCaseRow& r = click_rows.back();
+        std::cerr << "[" << suite << "] " << scene.name << " object " << c.object << " clicks: IoU"
+                  << std::fixed << std::setprecision(3);
+        for (double v : r.iou) std::cerr << " " << v;
+        std::cerr << (r.direct_clicks ? " (" + std::to_string(r.direct_clicks) + " direct)" : "")
+                  << (r.error.empty() ? "" : " ERROR " + r.error) << "\n";
       }
       if (c.scene->split == "learn")
         for (const NamedMethod& m : grid) evaluator.run(c, m, "box", c.box, false);
@@ -325,8 +353,13 @@ int main(int argc, char** argv) try {
           }
         });
   }
+  if (!click_rows.empty()) {
+    writeClickTables(out, suite, click_rows, clicks);
+    std::cerr << "grabcut3d_eval: click tables of " << click_rows.size() << " cases written to "
+              << out << "/clicks.md\n";
+  }
   if (evaluator.rows.empty()) {
-    if (!grid.empty()) return 0;  // a sweep alone (--methods none)
+    if (!grid.empty() || !click_rows.empty()) return 0;  // a sweep or the clicks alone
     throw Error(data + ": no case to evaluate");
   }
   writeCaseRows(out, evaluator.rows);
