@@ -31,7 +31,7 @@ int clicksToTarget(const ClickCaseRow& row) {
 ClickCaseRow runClickProtocol(const Case& c, const Parameters& parameters, int max_clicks,
                               const FaceScorer& score) {
   const Scene& scene = *c.scene;
-  ClickCaseRow row{scene.name, scene.split, c.object, {}, 0, 0, 0.0, {}};
+  ClickCaseRow row{scene.name, scene.split, c.object, {}, 0, 0, {}, 0.0, {}};
   const auto start = std::chrono::steady_clock::now();
   try {
     const SurfaceGraph& graph = *scene.graph;
@@ -49,6 +49,7 @@ ClickCaseRow runClickProtocol(const Case& c, const Parameters& parameters, int m
         const auto click = clickOnNode(view, graph, c.box.front().camera, next.node, next.object);
         // clickOnNode made sure the pixel's ray hits this very face first.
         row.direct_clicks += click ? 0 : 1;
+        row.kinds += next.object ? (click ? "+" : "P") : (click ? "-" : "M");
         seeds.push_back({next.node, next.object});
         ++row.clicks;
         labels = solver.segment(inside, c.box, seeds).labels;
@@ -66,7 +67,7 @@ ClickCaseRow runClickProtocol(const Case& c, const Parameters& parameters, int m
 void writeClickTables(const std::string& folder, const std::string& suite,
                       const std::vector<ClickCaseRow>& rows, int max_clicks) {
   std::ostringstream csv, md;
-  csv << "scene,split,object,clicks_made,direct_clicks,noc90,seconds";
+  csv << "scene,split,object,clicks_made,direct_clicks,kinds,noc90,seconds";
   for (int k = 0; k <= max_clicks; ++k) csv << ",iou_" << k;
   csv << ",error\n";
   nlohmann::json cases = nlohmann::json::array();
@@ -85,6 +86,7 @@ void writeClickTables(const std::string& folder, const std::string& suite,
                      {"iou", r.iou},
                      {"clicks_made", r.clicks},
                      {"direct_clicks", r.direct_clicks},
+                     {"kinds", r.kinds},
                      {"noc90", clicksToTarget(r)},
                      {"seconds", r.seconds},
                      {"error", r.error}});

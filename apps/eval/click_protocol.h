@@ -19,7 +19,9 @@ struct ClickCaseRow {
   std::vector<double> iou;
   int clicks = 0;         ///< clicks made (fewer than N once nothing is wrong)
   int direct_clicks = 0;  ///< clicks on faces the box's camera does not see (given as faces)
-  double seconds = 0;     ///< all the segmentations of the case
+  std::string
+      kinds;  ///< per click: '+' object, '-' background; 'P', 'M' the same given as faces (direct)
+  double seconds = 0;  ///< all the segmentations of the case
   std::string error;
 };
 

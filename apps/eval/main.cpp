@@ -314,8 +314,7 @@ int main(int argc, char** argv) try {
         std::cerr << "[" << suite << "] " << scene.name << " object " << c.object << " clicks: IoU"
                   << std::fixed << std::setprecision(3);
         for (double v : r.iou) std::cerr << " " << v;
-        std::cerr << (r.direct_clicks ? " (" + std::to_string(r.direct_clicks) + " direct)" : "")
-                  << (r.error.empty() ? "" : " ERROR " + r.error) << "\n";
+        std::cerr << " [" << r.kinds << "]" << (r.error.empty() ? "" : " ERROR " + r.error) << "\n";
       }
       if (c.scene->split == "learn")
         for (const NamedMethod& m : grid) evaluator.run(c, m, "box", c.box, false);
