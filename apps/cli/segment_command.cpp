@@ -125,6 +125,11 @@ int runSegment(const std::vector<std::string>& arguments) {
             << (prompt.clicks.empty() ? "" : ", clicks: " + std::to_string(prompt.clicks.size()))
             << ", object: " << result.object_nodes << ", iterations: " << result.iterations
             << (result.converged ? "" : " (cap reached)") << "\n";
+  if (!prompt.clicks.empty()) {
+    std::cout << "clicked faces:";
+    for (std::int64_t face : grabcut.getClickedFaces()) std::cout << " " << face;
+    std::cout << "\n";
+  }
   std::cout << "time: load " << load_seconds << " s, segmentation " << total_after_load << " s\n";
   if (!truth.empty()) {
     std::vector<std::uint8_t> truth_mask(truth.size());

@@ -46,6 +46,25 @@ done
   --labels "$work/again.txt" > /dev/null || fail "second run failed"
 cmp -s "$work/again.txt" "$work/labels_1.txt" || fail "labels differ between two runs"
 
+# Corrective clicks in the prompt: an object click at the box's centre and a background click
+# at its top-left corner; each clicked face gets its click's label, and the IoU holds.
+flat=$(tr -d '\n ' < "$work/scene/object_1.prompt.json")
+camera=$(printf '%s' "$flat" | sed 's/.*\("camera":{[^}]*}\).*/\1/')
+read -r u0 v0 u1 v1 <<< "$(printf '%s' "$flat" | sed 's/.*"rect":\[\([^]]*\)\].*/\1/' | tr ',' ' ')"
+uc=$(awk -v a="$u0" -v b="$u1" 'BEGIN { print (a + b) / 2 }')
+vc=$(awk -v a="$v0" -v b="$v1" 'BEGIN { print (a + b) / 2 }')
+printf '%s,"clicks":[{%s,"pixel":[%s,%s],"object":true},{%s,"pixel":[%s,%s],"object":false}]}\n' \
+  "${flat%\}}" "$camera" "$uc" "$vc" "$camera" "$u0" "$v0" > "$work/clicks.json"
+expect_exit 0 "clicked faces:" "$cli" segment --mesh "$work/scene/scene.ply" \
+  --prompt "$work/clicks.json" --truth "$work/scene/scene.truth.txt" --object 1 \
+  --labels "$work/clicks.txt" --report "$work/clicks_report.json"
+read -r object_face background_face <<< "$(sed -n 's/^clicked faces: //p' "$work/out.txt")"
+[ "$(sed -n "$((object_face + 1))p" "$work/clicks.txt")" = 1 ] || fail "the object click's face is not object"
+[ "$(sed -n "$((background_face + 1))p" "$work/clicks.txt")" = 0 ] || fail "the background click's face is not background"
+iou=$(sed -n 's/.*IoU against the ground truth.*: \([0-9.]*\)$/\1/p' "$work/out.txt")
+awk -v x="$iou" 'BEGIN { exit !(x >= 0.95) }' || fail "with clicks: IoU $iou < 0.95"
+grep -q '"clicks": 2' "$work/clicks_report.json" || fail "the report does not count the clicks"
+
 # The bundled demo scene is what the generator makes from the spec in its manifest.
 expect_exit 0 "written to" "$cli" generate --out "$work/demo" --faces 40000 --seed 5 --noise 0.1
 for file in scene.ply scene.truth.txt object_1.prompt.json; do

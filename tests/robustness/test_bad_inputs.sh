@@ -178,6 +178,35 @@ printf ',' >> both.json
 sed -n '1,2p' right.json | tr -d '\n' | sed 's/^{"boxes":\[//' >> both.json
 check frusta_do_not_intersect 2 "no face of square.ply lies inside" square.ply both.json
 
+# --- clicks -----------------------------------------------------------------------------------
+# with_clicks NAME CLICKS: top.json with a "clicks" member.
+cam='{"width":640,"height":480,"fx":525,"fy":525,"cx":319.5,"cy":239.5,"world_to_camera":[[1,0,0,-0.5],[0,-1,0,0.5],[0,0,-1,2],[0,0,0,1]]}'
+with_clicks() { { tr -d '\n' < top.json | sed 's/}$//'; printf ',"clicks":%s}\n' "$2"; } > "$1"; }
+with_clicks click_ok.json "[{\"camera\":$cam,\"pixel\":[319.5,239.5],\"object\":true}]"
+check click_on_the_object 0 "clicks: 1" square.ply click_ok.json
+with_clicks click_bg.json "[{\"camera\":$cam,\"pixel\":[300,200],\"object\":false}]"
+check click_on_the_background 0 "object: 0" square.ply click_bg.json
+with_clicks click_miss.json "[{\"camera\":$cam,\"pixel\":[319.5,239.5],\"object\":true},{\"camera\":$cam,\"pixel\":[10,10],\"object\":false}]"
+check click_hits_no_face 2 "click_miss.json: click 1: the ray through pixel (10.000000, 10.000000) hits no face of the mesh" square.ply click_miss.json
+with_clicks click_object.json '{"pixel":[1,2]}'
+check clicks_not_an_array 2 "click_object.json: clicks: expected an array of clicks" square.ply click_object.json
+with_clicks click_pixel.json "[{\"camera\":$cam,\"pixel\":[1,2],\"object\":true},{\"camera\":$cam,\"pixel\":[1],\"object\":true}]"
+check click_pixel_one_number 2 "click_pixel.json: clicks[1].pixel: expected an array of 2 numbers" square.ply click_pixel.json
+with_clicks click_type.json "[{\"camera\":$cam,\"pixel\":[\"1\",2],\"object\":true}]"
+check click_pixel_not_a_number 2 "click_type.json: clicks[0].pixel[0]: expected a number" square.ply click_type.json
+with_clicks click_flag.json "[{\"camera\":$cam,\"pixel\":[1,2],\"object\":\"yes\"}]"
+check click_object_not_boolean 2 "click_flag.json: clicks[0].object: expected true (object) or false (background)" square.ply click_flag.json
+with_clicks click_nocam.json '[{"pixel":[1,2],"object":true}]'
+check click_missing_camera 2 "click_nocam.json: clicks[0]: missing field \"camera\"" square.ply click_nocam.json
+with_clicks click_noflag.json "[{\"camera\":$cam,\"pixel\":[1,2]}]"
+check click_missing_object 2 "click_noflag.json: clicks[0]: missing field \"object\"" square.ply click_noflag.json
+with_clicks click_outside.json "[{\"camera\":$cam,\"pixel\":[641,2],\"object\":true}]"
+check click_pixel_outside_image 2 "click_outside.json: click 0: pixel (641.000000, 2.000000) lies outside the 640 x 480 image" square.ply click_outside.json
+with_clicks click_singular.json "[{\"camera\":$(printf '%s' "$cam" | sed 's/\[0,0,-1,2\]/[0,0,0,2]/'),\"pixel\":[1,2],\"object\":true}]"
+check click_singular_pose 2 "click_singular.json: click 0: world_to_camera is singular" square.ply click_singular.json
+with_clicks click_element.json '[3]'
+check click_not_an_object 2 "click_element.json: clicks[0]: expected an object" square.ply click_element.json
+
 # --- outputs ----------------------------------------------------------------------------------
 check output_in_missing_folder 2 "nofolder/object.ply: the folder nofolder does not exist" \
   square.ply top.json --output nofolder/object.ply
