@@ -1,6 +1,7 @@
 #include "box_style.h"
 
 #include <algorithm>
+#include <cstdlib>
 
 #include <vtkActor2D.h>
 #include <vtkCellArray.h>
@@ -41,7 +42,14 @@ void BoxStyle::setOverlayRenderer(vtkRenderer* renderer) {
   renderer->AddActor2D(band_);
 }
 
+void BoxStyle::setClickMode(ClickMode mode) {
+  click_mode_ = mode;
+  clicking_ = false;
+  if (mode != ClickMode::None) arm(false);
+}
+
 void BoxStyle::arm(bool on) {
+  if (on) click_mode_ = ClickMode::None, clicking_ = false;
   armed_ = on;
   if (!on && dragging_) {
     dragging_ = false;
@@ -67,6 +75,11 @@ void BoxStyle::updateBand() {
 }
 
 void BoxStyle::OnLeftButtonDown() {
+  if (click_mode_ != ClickMode::None && !armed_) {
+    clicking_ = true;
+    clampedEventPosition(click_at_);
+    return;
+  }
   if (!armed_) {
     vtkInteractorStyleTrackballCamera::OnLeftButtonDown();
     return;
@@ -91,6 +104,18 @@ void BoxStyle::OnMouseMove() {
 }
 
 void BoxStyle::OnLeftButtonUp() {
+  if (clicking_) {
+    clicking_ = false;
+    int at[2];
+    clampedEventPosition(at);
+    if (std::abs(at[0] - click_at_[0]) > 3 || std::abs(at[1] - click_at_[1]) > 3) return;
+    const int height = this->Interactor->GetRenderWindow()->GetSize()[1];
+    // The centre of the pressed pixel.
+    const Eigen::Vector2d pixel = pixelFromDisplay(click_at_[0] + 0.5, click_at_[1] + 0.5, height);
+    if (on_click) on_click(pixel, click_mode_ == ClickMode::Object);
+    this->Interactor->Render();
+    return;
+  }
   if (!dragging_) {
     vtkInteractorStyleTrackballCamera::OnLeftButtonUp();
     return;
@@ -114,8 +139,9 @@ void BoxStyle::OnChar() {
 
 void BoxStyle::OnKeyPress() {
   const char* symbol = this->Interactor->GetKeySym();
-  if (symbol && std::string(symbol) == "Escape" && armed_) {
+  if (symbol && std::string(symbol) == "Escape" && (armed_ || click_mode_ != ClickMode::None)) {
     arm(false);
+    setClickMode(ClickMode::None);
     if (on_key) on_key(27, symbol);
     this->Interactor->Render();
   }

@@ -33,17 +33,25 @@ namespace {
 
 namespace po = boost::program_options;
 
-constexpr const char* kHelpLine = "b box  u undo  r reset  d depth  s save  c fit  h help  q quit";
+constexpr const char* kHelpLine =
+    "b box  o/x object/background clicks  u undo  r reset  d depth  s save  c fit  h help  q quit";
 constexpr const char* kFullHelp =
     "mouse (navigation): left drag rotates, shift + left or middle drag pans,\n"
     "                    right drag or wheel zooms, ctrl + left drag spins\n"
     "b   box mode: the next left drag draws a rectangle; on release the object is\n"
     "    segmented from all boxes drawn (turn the scene and press b again: they intersect)\n"
-    "Esc leave box mode\n"
-    "u   remove the last box          r   remove all boxes\n"
+    "o   object-click mode: each left click (no drag) marks the surface under it as object;\n"
+    "    x   background-click mode: each left click marks it as background. After each click\n"
+    "    the object is segmented again (the face hit and a small disc around it keep the\n"
+    "    click's label; the graph is reused). Press o / x again or Esc to leave the mode;\n"
+    "    the middle button and the wheel still navigate. (Modifier clicks are not used: shift\n"
+    "    and ctrl + left drag are VTK's pan and spin, and alt + drag moves windows.)\n"
+    "Esc leave box or click mode\n"
+    "u   remove the last click, else the last box      r   remove all boxes and clicks\n"
     "d   depth range on/off: each box keeps only what lies within the depth span of the\n"
     "    surface it saw when drawn (plus 10%)\n"
-    "s   save DIR/object.ply, DIR/object.labels.txt, DIR/object.prompt.json (DIR: --out)\n"
+    "s   save DIR/object.ply, DIR/object.labels.txt, DIR/object.prompt.json (DIR: --out;\n"
+    "    the prompt holds the boxes and the clicks)\n"
     "    (grabcut3d segment --prompt DIR/object.prompt.json gives the same labels)\n"
     "c   view the whole scene       h   this help       q   quit";
 
@@ -92,14 +100,18 @@ class Viewer {
     style_->SetDefaultRenderer(view_.renderer());
     style_->setOverlayRenderer(view_.renderer());
     style_->on_box = [this](const PixelRect& rect) { guarded([&] { addBox(rect); }); };
+    style_->on_click = [this](const Eigen::Vector2d& pixel, bool object) {
+      guarded([&] { addClick(pixel, object); });
+    };
     style_->on_key = [this](char key, const char*) { return onKey(key); };
     interactor->SetInteractorStyle(style_);
   }
 
-  /// Boxes from a prompt file (their depth ranges as given).
-  void setBoxes(const std::vector<BoxPrompt>& boxes) {
+  /// Boxes and clicks from a prompt file (their depth ranges as given).
+  void setPrompt(const std::vector<BoxPrompt>& boxes, const std::vector<Click>& clicks) {
     boxes_.clear();
     for (const BoxPrompt& box : boxes) boxes_.push_back({box, box.depth});
+    clicks_ = clicks;
     depth_mode_ = !boxes.empty() && boxes.front().depth.has_value();
     if (!segment()) throw Error("no face of the scene lies inside the box(es) of the prompt");
   }
@@ -109,6 +121,10 @@ class Viewer {
     help_->SetDisplayPosition(10, size[1] - 10);
     std::string help = std::string(kHelpLine) + "  [depth " + (depth_mode_ ? "on" : "off") + "]";
     if (style_->armed()) help = "BOX MODE: drag a rectangle (Esc cancels)\n" + help;
+    if (style_->clickMode() == BoxStyle::ClickMode::Object)
+      help = "OBJECT CLICKS: left click on the object (o or Esc leaves)\n" + help;
+    if (style_->clickMode() == BoxStyle::ClickMode::Background)
+      help = "BACKGROUND CLICKS: left click on what is not the object (x or Esc leaves)\n" + help;
     if (full_help_) help += "\n\n" + std::string(kFullHelp);
     help_->SetInput(help.c_str());
     status_->SetInput(message_.c_str());
@@ -136,7 +152,14 @@ class Viewer {
       case 'b':
         style_->arm(!style_->armed());
         break;
-      case 27:  // Esc left box mode
+      case 'o':
+      case 'x': {
+        const auto mode =
+            key == 'o' ? BoxStyle::ClickMode::Object : BoxStyle::ClickMode::Background;
+        style_->setClickMode(style_->clickMode() == mode ? BoxStyle::ClickMode::None : mode);
+        break;
+      }
+      case 27:  // Esc left box or click mode
         break;
       case 'u':
         guarded([&] { undo(); });
@@ -187,6 +210,7 @@ class Viewer {
     render();  // the feedback is on screen while the cut runs
     const auto start = std::chrono::steady_clock::now();
     grabcut_.setBoxes(boxes);
+    grabcut_.setClicks(clicks_);
     pcl::PointIndices object_faces;
     grabcut_.segment(object_faces);
     const double elapsed =
@@ -198,8 +222,15 @@ class Viewer {
     view_.setBoxes(boxes);
     std::ostringstream text;
     text << boxes.size() << (boxes.size() == 1 ? " box" : " boxes")
-         << (depth_mode_ ? " (depth)" : "") << " | in the box: " << result.initial_foreground
-         << " | object: " << result.object_nodes << " faces | " << result.iterations
+         << (depth_mode_ ? " (depth)" : "")
+         << (clicks_.empty() ? ""
+                             : " + " + std::to_string(clicks_.size()) +
+                                   (clicks_.size() == 1 ? " click" : " clicks"))
+         << (clicks_.empty()             ? ""
+             : grabcut_.getGraphReused() ? " (graph reused)"
+                                         : "")
+         << " | in the box: " << result.initial_foreground << " | object: " << result.object_nodes
+         << " faces | " << result.iterations
          << (result.iterations == 1 ? " iteration | " : " iterations | ") << seconds(elapsed);
     message_ = text.str();
     std::cout << message_ << "\n";
@@ -222,7 +253,30 @@ class Viewer {
     }
   }
 
+  void addClick(const Eigen::Vector2d& pixel, bool object) {
+    if (boxes_.empty()) {
+      message_ = "draw a box first (b), then click to correct the result";
+      return;
+    }
+    const int* size = window_->GetSize();
+    Click click{pinholeFromVtkCamera(camera(), size[0], size[1]), pixel, object};
+    validateClick(click, clicks_.size());
+    clicks_.push_back(click);
+    try {
+      segment();
+    } catch (const Error&) {
+      clicks_.pop_back();  // e.g. the ray hits no face: the click is dropped
+      grabcut_.setClicks(clicks_);
+      throw;
+    }
+  }
+
   void undo() {
+    if (!clicks_.empty()) {
+      clicks_.pop_back();
+      segment();
+      return;
+    }
     if (boxes_.empty()) {
       message_ = "no box to remove";
       return;
@@ -237,6 +291,7 @@ class Viewer {
 
   void reset() {
     boxes_.clear();
+    clicks_.clear();
     segment();
   }
 
@@ -256,7 +311,7 @@ class Viewer {
     const std::string stem = out_ + "/object";
     writeLabels(stem + ".labels.txt", labels_);
     saveMeshPLY(stem + ".ply", extractFaces(*mesh_, labels_));
-    writePrompt(stem + ".prompt.json", effectiveBoxes());
+    writePrompt(stem + ".prompt.json", effectiveBoxes(), clicks_);
     message_ = "saved object.ply, object.labels.txt, object.prompt.json in " + out_;
     std::cout << message_ << "\n";
   }
@@ -270,6 +325,7 @@ class Viewer {
   vtkNew<vtkTextActor> status_, help_;
   vtkNew<BoxStyle> style_;
   std::vector<DrawnBox> boxes_;
+  std::vector<Click> clicks_;
   bool depth_mode_ = false;
   bool full_help_ = false;
   std::vector<std::uint8_t> labels_;
@@ -291,7 +347,8 @@ int run(int argc, char** argv) {
       "Press h in the window for all keys.\n\noptions");
   options.add_options()("help,h", "show this help")(
       "scene", po::value(&scene_path), "scene mesh (also the first positional argument)")(
-      "prompt", po::value(&prompt_path), "start with the boxes of this prompt, seen from box 1")(
+      "prompt", po::value(&prompt_path),
+      "start with the boxes (and clicks) of this prompt, seen from box 1")(
       "view", po::value(&view_path), "start from the camera and image size of box 1 of this file")(
       "out", po::value(&out_dir)->default_value(out_dir), "folder the s key saves into")(
       "screenshot", po::value(&screenshot_path), "write the window as a PNG (after any replay)")(
@@ -317,7 +374,12 @@ int run(int argc, char** argv) {
 
   // Everything is read and checked before the window opens.
   std::vector<BoxPrompt> boxes, view_boxes;
-  if (!prompt_path.empty()) boxes = readPrompt(prompt_path);
+  std::vector<Click> clicks;
+  if (!prompt_path.empty()) {
+    Prompt prompt = readPromptWithClicks(prompt_path);
+    boxes = std::move(prompt.boxes);
+    clicks = std::move(prompt.clicks);
+  }
   if (!view_path.empty()) view_boxes = readPrompt(view_path);
   if (!replay_path.empty()) requireReadableFile(replay_path);
   if (scene_path == GRABCUT3D_DEMO_SCENE && !values.count("scene")) {
@@ -336,7 +398,7 @@ int run(int argc, char** argv) {
   window->SetSize(width, height);
   viewer.view().fitView();
   if (!boxes.empty()) {
-    viewer.setBoxes(boxes);
+    viewer.setPrompt(boxes, clicks);
     viewer.view().viewThrough(boxes.front().camera, window);
   }
   if (!view_boxes.empty()) viewer.view().viewThrough(view_boxes.front().camera, window);

@@ -112,6 +112,12 @@ struct EventLog {
     }
     text << "LeftButtonReleaseEvent " << x1 << " " << y1 << " 0 0 0 0\n";
   }
+  /// A left click (press and release without moving) at (x, y).
+  void click(int x, int y) {
+    text << "MouseMoveEvent " << x << " " << y << " 0 0 0 0\n";
+    text << "LeftButtonPressEvent " << x << " " << y << " 0 0 0 0\n";
+    text << "LeftButtonReleaseEvent " << x << " " << y << " 0 0 0 0\n";
+  }
   void write(const std::string& path) const { writeTextFileAtomically(path, text.str()); }
 };
 
@@ -225,6 +231,70 @@ TEST_F(ViewerApps, SecondBoxUndoAndDepthRangeKeepTheSavedPromptReproducible) {
             0)
       << readText(out + "/cli.log");
   EXPECT_EQ(readText(out + "/cli.labels.txt"), readText(out + "/object.labels.txt"));
+}
+
+TEST_F(ViewerApps, ReplayedClicksCorrectTheBoxAndTheSavedPromptKeepsThem) {
+  const std::string out = folder_ + "/clicks";
+  ASSERT_EQ(::mkdir(out.c_str(), 0755), 0);
+  const BoxPrompt& loose = scene_->objects[0].loose_box;
+  const int height = loose.camera.height;
+  const Drag drag(loose);
+  // A background click near the box's top-left corner, an object click at the object's centre.
+  const Eigen::Vector2d centre =
+      loose.camera.project(loose.camera.toCamera(scene_->objects[0].centre));
+  const int bx = drag.x0 + 3, by = drag.y0 - 3;
+  const int ox = static_cast<int>(std::lround(centre.x())),
+            oy = height - 1 - static_cast<int>(std::lround(centre.y()));
+  EventLog events;
+  events.boxDrag(drag.x0, drag.y0, drag.x1, drag.y1);
+  events.key('x');
+  events.click(bx, by);
+  events.key('o');
+  events.click(ox, oy);
+  events.key('s');
+  events.write(out + "/events.log");
+  ASSERT_EQ(
+      run(kViewer + " '" + folder_ + "/scene.ply' --view '" + folder_ +
+              "/object_1.prompt.json' --replay '" + out + "/events.log' --out '" + out + "' --exit",
+          out + "/viewer.log"),
+      0)
+      << readText(out + "/viewer.log");
+  const std::string log = readText(out + "/viewer.log");
+  // The box's corner click's disc reaches out of the box region (which grows for it); the
+  // object click's lies inside: its graph is the one already built.
+  EXPECT_NE(log.find("1 box + 1 click |"), std::string::npos) << log;
+  EXPECT_NE(log.find("1 box + 2 clicks (graph reused) |"), std::string::npos) << log;
+
+  const Prompt saved = readPromptWithClicks(out + "/object.prompt.json");
+  ASSERT_EQ(saved.boxes.size(), 1u);
+  ASSERT_EQ(saved.clicks.size(), 2u);
+  EXPECT_FALSE(saved.clicks[0].object);
+  EXPECT_TRUE(saved.clicks[1].object);
+  // The pixel centres of the clicked event positions, seen through the view's camera.
+  EXPECT_EQ(saved.clicks[0].pixel, Eigen::Vector2d(bx, height - 1 - by));
+  EXPECT_EQ(saved.clicks[1].pixel, Eigen::Vector2d(ox, height - 1 - oy));
+  expectSameCamera(saved.clicks[1].camera, loose.camera);
+
+  // The CLI with the saved prompt: the same labels, and each clicked face has its label.
+  ASSERT_EQ(run(kCli + " segment --mesh '" + folder_ + "/scene.ply' --prompt '" + out +
+                    "/object.prompt.json' --labels '" + out + "/cli.labels.txt'",
+                out + "/cli.log"),
+            0)
+      << readText(out + "/cli.log");
+  EXPECT_EQ(readText(out + "/cli.labels.txt"), readText(out + "/object.labels.txt"));
+  const std::string cli_log = readText(out + "/cli.log");
+  const std::size_t at = cli_log.find("clicked faces: ");
+  ASSERT_NE(at, std::string::npos) << cli_log;
+  std::istringstream faces(cli_log.substr(at + 15));
+  std::int64_t background_face = -1, object_face = -1;
+  faces >> background_face >> object_face;
+  const std::vector<std::uint8_t> labels = readMask(out + "/object.labels.txt");
+  ASSERT_GE(background_face, 0);
+  ASSERT_GE(object_face, 0);
+  EXPECT_EQ(labels[background_face], 0);
+  EXPECT_EQ(labels[object_face], 1);
+  EXPECT_EQ(scene_->face_labels[object_face], 1);  // the click did land on the object
+  EXPECT_GE(scoreBinary(labels, truthOf(1)).iou(), 0.9);
 }
 
 /// A PNG's pixels, addressed by library pixel (u right, v down).
