@@ -44,16 +44,7 @@ Click clickAt(const PinholeCamera& camera, const Eigen::Vector3d& world, bool ob
 
 // Two copies of a 10 x 10 grid: the first at z = 0, the second at z = 1 (nearer a camera above).
 MeshArrays stackedGrids() {
-  MeshArrays mesh = testing::grid(10, 10);
-  const MeshArrays upper = testing::grid(10, 10);
-  const auto first = static_cast<std::int32_t>(mesh.points.size());
-  for (const Eigen::Vector3f& p : upper.points) mesh.points.push_back(p + Eigen::Vector3f(0, 0, 1));
-  for (std::int64_t f = 0; f < upper.numFaces(); ++f) {
-    for (std::int64_t k = upper.face_offsets[f]; k < upper.face_offsets[f + 1]; ++k)
-      mesh.face_vertices.push_back(first + upper.face_vertices[k]);
-    mesh.face_offsets.push_back(static_cast<std::int64_t>(mesh.face_vertices.size()));
-  }
-  return mesh;
+  return testing::withMovedCopy(testing::grid(10, 10), Eigen::Vector3f(0, 0, 1));
 }
 
 TEST(ClickPrompt, PixelRayPassesThroughTheProjectedPoint) {

@@ -78,14 +78,7 @@ TEST(ClickSimulation, ClickOnNodeProjectsOrGivesUpWhenHidden) {
   away.world_to_camera(2, 3) = -10;
   EXPECT_FALSE(clickOnNode(view, graph, away, 57, true).has_value());
   // A second grid above the first hides it.
-  MeshArrays two = mesh;
-  const auto first = static_cast<std::int32_t>(two.points.size());
-  for (const Eigen::Vector3f& p : mesh.points) two.points.push_back(p + Eigen::Vector3f(0, 0, 1));
-  for (std::int64_t f = 0; f < mesh.numFaces(); ++f) {
-    for (std::int64_t k = mesh.face_offsets[f]; k < mesh.face_offsets[f + 1]; ++k)
-      two.face_vertices.push_back(first + mesh.face_vertices[k]);
-    two.face_offsets.push_back(static_cast<std::int64_t>(two.face_vertices.size()));
-  }
+  const MeshArrays two = testing::withMovedCopy(mesh, Eigen::Vector3f(0, 0, 1));
   const SurfaceGraph two_graph = buildFaceGraph(two);
   EXPECT_FALSE(clickOnNode(viewOfMeshArrays(two), two_graph, camera, 57, true).has_value());
   EXPECT_TRUE(clickOnNode(viewOfMeshArrays(two), two_graph, camera, 57 + 200, true).has_value());

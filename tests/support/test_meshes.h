@@ -35,6 +35,20 @@ inline MeshArrays grid(int nx, int ny) {
   return mesh;
 }
 
+/// `mesh` and a copy of it moved by `offset`, as one mesh (the copy's faces follow the
+/// original's, same order).
+inline MeshArrays withMovedCopy(const MeshArrays& mesh, const Eigen::Vector3f& offset) {
+  MeshArrays two = mesh;
+  const auto first = static_cast<std::int32_t>(two.points.size());
+  for (const Eigen::Vector3f& p : mesh.points) two.points.push_back(p + offset);
+  for (std::int64_t f = 0; f < mesh.numFaces(); ++f) {
+    for (std::int64_t k = mesh.face_offsets[f]; k < mesh.face_offsets[f + 1]; ++k)
+      two.face_vertices.push_back(first + mesh.face_vertices[k]);
+    two.face_offsets.push_back(static_cast<std::int64_t>(two.face_vertices.size()));
+  }
+  return two;
+}
+
 /// Two triangles hinged on the edge (0,0,0)-(0,1,0), each leaning at `angle` radians from the
 /// plane z = 0, normals on the +z side: a valley (concave) when angle > 0, a ridge (convex)
 /// when angle < 0.

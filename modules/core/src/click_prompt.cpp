@@ -36,6 +36,26 @@ double rayTriangle(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const Eig
   return t > 0.0 ? t : kMiss;
 }
 
+// Calls visit(f, size, corner) for every face of the view with at least 3 corners, all in
+// range; corner(k) is corner k's position in double.
+template <typename Visit>
+void forEachSoundFace(const MeshView& view, Visit&& visit) {
+  detail::visitMeshView(view, [&](const auto& points, const auto& faces) {
+    for (std::int64_t f = 0; f < view.num_faces; ++f) {
+      const std::int64_t size = faces.size(f);
+      if (size < 3) continue;
+      const auto corners = faces.corners(f);
+      bool in_range = true;
+      for (std::int64_t k = 0; k < size; ++k)
+        in_range = in_range && corners[k] >= 0 && corners[k] < view.num_points;
+      if (!in_range) continue;
+      visit(f, size, [&](std::int64_t k) -> Eigen::Vector3d {
+        return points[corners[k]].template cast<double>();
+      });
+    }
+  });
+}
+
 }  // namespace
 
 void validateClick(const Click& click, std::size_t index) {
@@ -56,22 +76,11 @@ std::int64_t pickFace(const MeshView& view, const Click& click) {
   const Eigen::Vector3d direction = click.camera.pixelDirection(click.pixel);
   double nearest = std::numeric_limits<double>::infinity();
   std::int64_t hit = -1;
-  detail::visitMeshView(view, [&](const auto& points, const auto& faces) {
-    for (std::int64_t f = 0; f < view.num_faces; ++f) {
-      const std::int64_t size = faces.size(f);
-      if (size < 3) continue;
-      const auto corners = faces.corners(f);
-      bool in_range = true;
-      for (std::int64_t k = 0; k < size; ++k)
-        in_range = in_range && corners[k] >= 0 && corners[k] < view.num_points;
-      if (!in_range) continue;
-      const Eigen::Vector3d a = points[corners[0]].template cast<double>();
-      for (std::int64_t k = 1; k + 1 < size; ++k) {
-        const double t =
-            rayTriangle(origin, direction, a, points[corners[k]].template cast<double>(),
-                        points[corners[k + 1]].template cast<double>());
-        if (t < nearest) nearest = t, hit = f;
-      }
+  forEachSoundFace(view, [&](std::int64_t f, std::int64_t size, const auto& corner) {
+    const Eigen::Vector3d a = corner(0);
+    for (std::int64_t k = 1; k + 1 < size; ++k) {
+      const double t = rayTriangle(origin, direction, a, corner(k), corner(k + 1));
+      if (t < nearest) nearest = t, hit = f;
     }
   });
   return hit;
@@ -80,21 +89,9 @@ std::int64_t pickFace(const MeshView& view, const Click& click) {
 std::vector<std::int32_t> facesNear(const MeshView& view, const Eigen::Vector3d& point,
                                     double radius) {
   std::vector<std::int32_t> near;
-  detail::visitMeshView(view, [&](const auto& points, const auto& faces) {
-    for (std::int64_t f = 0; f < view.num_faces; ++f) {
-      const std::int64_t size = faces.size(f);
-      if (size < 3) continue;
-      const auto corners = faces.corners(f);
-      bool in_range = true;
-      for (std::int64_t k = 0; k < size; ++k)
-        in_range = in_range && corners[k] >= 0 && corners[k] < view.num_points;
-      if (!in_range) continue;
-      const Eigen::Vector3d centroid =
-          detail::polygonCentroid(size, [&](std::int64_t k) -> Eigen::Vector3d {
-            return points[corners[k]].template cast<double>();
-          });
-      if ((centroid - point).norm() <= radius) near.push_back(static_cast<std::int32_t>(f));
-    }
+  forEachSoundFace(view, [&](std::int64_t f, std::int64_t size, const auto& corner) {
+    if ((detail::polygonCentroid(size, corner) - point).norm() <= radius)
+      near.push_back(static_cast<std::int32_t>(f));
   });
   return near;
 }
