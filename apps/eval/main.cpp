@@ -219,6 +219,10 @@ int main(int argc, char** argv) try {
                  po::value(&click_parameters.click_radius_links)
                      ->default_value(click_parameters.click_radius_links),
                  "with --clicks: the click disc's radius in median link lengths")(
+      "click-crease",
+      po::value(&click_parameters.click_disc_max_distance)
+          ->default_value(click_parameters.click_disc_max_distance),
+      "with --clicks: a disc does not cross links of distance D above this (inf: it does)")(
       "gamma", po::value(&ours[0]), "grabcut3d_given: gamma (default the library's)")(
       "sigma-u", po::value(&ours[1]), "grabcut3d_given: sigma_u")("sigma-v", po::value(&ours[2]),
                                                                   "grabcut3d_given: sigma_v")(

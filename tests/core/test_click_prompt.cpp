@@ -94,8 +94,18 @@ TEST(ClickPrompt, GeodesicDiscGrowsOverTheLinks) {
     EXPECT_LE((graph.positions[i] - graph.positions[centre]).norm(), 2.0 + 1e-12);
   EXPECT_GT(large.size(), small.size());
   for (std::int32_t i : small) EXPECT_TRUE(std::binary_search(large.begin(), large.end(), i));
-  // The disc does not jump gaps: a separate grid far off is never in it.
+  // Links not flagged crossable (creases) stop it: with the links leaving x >= 6 blocked, the
+  // disc keeps to x < 6.
+  std::vector<std::uint8_t> crossable(graph.neighbors.size(), 1);
+  for (std::int32_t i = 0; i < graph.numNodes(); ++i)
+    for (std::int64_t k = graph.offsets[i]; k < graph.offsets[i + 1]; ++k)
+      if ((graph.positions[i].x() < 6) != (graph.positions[graph.neighbors[k]].x() < 6))
+        crossable[k] = 0;
+  const std::vector<std::int32_t> stopped = geodesicDisc(graph, centre, 2.0, crossable);
+  EXPECT_LT(stopped.size(), large.size());
+  for (std::int32_t i : stopped) EXPECT_LT(graph.positions[i].x(), 6.0);
   EXPECT_THROW(geodesicDisc(graph, -1, 1.0), Error);
+  EXPECT_THROW(geodesicDisc(graph, centre, 1.0, {1, 0}), Error);
 }
 
 TEST(ClickPrompt, ConstraintsLetTheClickedFaceKeepItsLabel) {

@@ -97,8 +97,12 @@ std::vector<std::int32_t> facesNear(const MeshView& view, const Eigen::Vector3d&
 }
 
 std::vector<std::int32_t> geodesicDisc(const SurfaceGraph& graph, std::int32_t centre,
-                                       double radius) {
+                                       double radius, const std::vector<std::uint8_t>& crossable) {
   const std::int32_t n = graph.numNodes();
+  if (!crossable.empty() && crossable.size() != graph.neighbors.size()) {
+    throw Error("geodesic disc: " + std::to_string(crossable.size()) + " link flags for " +
+                std::to_string(graph.neighbors.size()) + " links");
+  }
   if (centre < 0 || centre >= n) {
     throw Error("geodesic disc: node " + std::to_string(centre) + " of a graph of " +
                 std::to_string(n) + " nodes");
@@ -115,6 +119,7 @@ std::vector<std::int32_t> geodesicDisc(const SurfaceGraph& graph, std::int32_t c
     if (d > distance[i]) continue;
     disc.push_back(i);
     for (std::int64_t k = graph.offsets[i]; k < graph.offsets[i + 1]; ++k) {
+      if (!crossable.empty() && !crossable[k]) continue;
       const std::int32_t j = graph.neighbors[k];
       const double through = d + graph.geodesic[k];
       if (through <= radius && through < distance[j]) {
@@ -128,7 +133,8 @@ std::vector<std::int32_t> geodesicDisc(const SurfaceGraph& graph, std::int32_t c
 }
 
 std::vector<std::int8_t> clickConstraints(const SurfaceGraph& graph,
-                                          const std::vector<ClickSeed>& seeds, double radius) {
+                                          const std::vector<ClickSeed>& seeds, double radius,
+                                          const std::vector<std::uint8_t>& crossable) {
   std::vector<std::int8_t> label(static_cast<std::size_t>(graph.numNodes()), -1);
   for (std::size_t s = 0; s < seeds.size(); ++s) {
     if (seeds[s].node < 0 || seeds[s].node >= graph.numNodes()) {
@@ -137,7 +143,8 @@ std::vector<std::int8_t> clickConstraints(const SurfaceGraph& graph,
     }
   }
   for (const ClickSeed& seed : seeds)
-    for (std::int32_t i : geodesicDisc(graph, seed.node, radius)) label[i] = seed.object ? 1 : 0;
+    for (std::int32_t i : geodesicDisc(graph, seed.node, radius, crossable))
+      label[i] = seed.object ? 1 : 0;
   for (const ClickSeed& seed : seeds) label[seed.node] = seed.object ? 1 : 0;
   return label;
 }

@@ -30,6 +30,8 @@ void validateParameters(const Parameters& p) {
           p.hidden_part_weight, "a value in [0, 1]");
   require(std::isfinite(p.click_radius_links) && p.click_radius_links >= 0.0, "click_radius_links",
           p.click_radius_links, "a finite value >= 0");
+  require(p.click_disc_max_distance > 0.0, "click_disc_max_distance", p.click_disc_max_distance,
+          "a value > 0 (infinity for plain geodesic discs)");
   require(p.max_iterations >= 1 && p.max_iterations <= 1000, "max_iterations", p.max_iterations,
           "an integer in [1, 1000]");
 }

@@ -191,12 +191,19 @@ SegmentationResult GrabCutSolver::segment(const std::vector<std::uint8_t>& initi
   std::vector<std::int32_t> object_clicks;
   std::vector<std::uint8_t> foreground = initial_foreground;
   if (!clicks.empty()) {
-    constraints = clickConstraints(graph, clicks, parameters_.click_radius_links * link_length);
+    std::vector<std::uint8_t> crossable(graph.neighbors.size());
+    for (std::size_t k = 0; k < crossable.size(); ++k)
+      crossable[k] = result.weights.distance[k] <= parameters_.click_disc_max_distance;
+    constraints =
+        clickConstraints(graph, clicks, parameters_.click_radius_links * link_length, crossable);
     for (std::size_t i = 0; i < constraints.size(); ++i) {
       if (constraints[i] < 0) continue;
       foreground[i] = static_cast<std::uint8_t>(constraints[i]);
-      if (constraints[i] == 1) object_clicks.push_back(static_cast<std::int32_t>(i));
     }
+    // The filter keeps the parts of the clicked faces themselves; a disc that spills over an
+    // edge of the object onto a pocket of floor must not keep that pocket.
+    for (const ClickSeed& seed : clicks)
+      if (constraints[seed.node] == 1) object_clicks.push_back(seed.node);
     result.timings.emplace_back("clicks", watch.lap());
   }
   FlowNetwork network(graph, result.weights, foreground, parameters_);
@@ -228,8 +235,8 @@ SegmentationResult GrabCutSolver::segment(const std::vector<std::uint8_t>& initi
       for (std::size_t i = 0; i < hidden_factor.size(); ++i) part_weight[i] *= hidden_factor[i];
       labels = keepLargestComponent(graph, labels, part_weight, hole_bridge, object_clicks);
     }
-    // The cut and the filter keep the clicked labels already (infinite capacities, the parts of
-    // object clicks kept); this makes it hold by construction.
+    // The cut gives the constrained nodes their labels (infinite capacities) and the filter
+    // keeps the clicked nodes' parts; a disc node in a part the filter dropped gets it here.
     for (std::size_t i = 0; i < constraints.size(); ++i)
       if (constraints[i] >= 0) labels[i] = static_cast<std::uint8_t>(constraints[i]);
     filter_seconds += watch.lap();

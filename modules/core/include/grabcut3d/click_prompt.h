@@ -45,16 +45,19 @@ struct ClickSeed {
 };
 
 /// The nodes within geodesic distance `radius` of `centre` (shortest paths over the links'
-/// geodesic lengths), increasing; the centre always.
+/// geodesic lengths), increasing; the centre always. With `crossable` (one flag per directed
+/// link, e.g. "not a crease"), paths use only the links flagged 1.
 std::vector<std::int32_t> geodesicDisc(const SurfaceGraph& graph, std::int32_t centre,
-                                       double radius);
+                                       double radius,
+                                       const std::vector<std::uint8_t>& crossable = {});
 
 /// Label constraints per node, from clicks: -1 free, 0 forced background, 1 forced object.
-/// Each seed's geodesic disc of `radius` takes the seed's label, in order (a later click's disc
-/// overrides an earlier one's); then every clicked node itself takes its click's label (the
-/// later of two clicks on one node wins), so a clicked node always has its own label. Throws
-/// Error naming the seed when its node is out of range.
+/// Each seed's geodesic disc of `radius` (over the `crossable` links) takes the seed's label, in
+/// order (a later click's disc overrides an earlier one's); then every clicked node itself takes
+/// its click's label (the later of two clicks on one node wins), so a clicked node always has its
+/// own label. Throws Error naming the seed when its node is out of range.
 std::vector<std::int8_t> clickConstraints(const SurfaceGraph& graph,
-                                          const std::vector<ClickSeed>& seeds, double radius);
+                                          const std::vector<ClickSeed>& seeds, double radius,
+                                          const std::vector<std::uint8_t>& crossable = {});
 
 }  // namespace grabcut3d

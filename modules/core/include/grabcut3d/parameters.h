@@ -51,6 +51,11 @@ struct Parameters {
   /// triangles: enough to anchor the label, small enough to stay on the clicked object. 0: the
   /// clicked face alone.
   double click_radius_links = 3.0;
+  /// Corrective clicks: a disc does not cross a link whose distance D (mean about 1 over F's
+  /// links, see alpha) exceeds this, so that a click near the object's edge does not force the
+  /// neighbouring surface across a crease. Infinity (the default): plain geodesic discs; 2
+  /// helps the generated scenes and hurts the Kinect frames more (docs/evaluation.md).
+  double click_disc_max_distance = std::numeric_limits<double>::infinity();
 };
 
 /// Throws grabcut3d::Error naming the first parameter out of its range.

@@ -59,7 +59,8 @@ class GrabCutSolver {
   /// the clicked node itself always (clickConstraints). The discs of object clicks join F, those
   /// of background clicks leave it; in every refinement iteration the constrained nodes are tied
   /// to their terminal by an infinite capacity, and the component filter keeps the parts
-  /// holding object clicks besides the heaviest. The normalisers, the filter's scales and the
+  /// holding the object-clicked nodes besides the heaviest (a disc's other nodes keep their
+  /// label, but their parts are not kept for them). The normalisers, the filter's scales and the
   /// visibility test still come from the boxes' F alone. The graph is the solver's: a new
   /// click is one more call on the same solver.
   SegmentationResult segment(const std::vector<std::uint8_t>& initial_foreground,
