@@ -267,7 +267,8 @@ int main(int argc, char** argv) try {
   }
   validateParameters(learned.ours);
   validateParameters(click_parameters);
-  if (clicks < 0 || clicks > 50) throw Error("--clicks must lie in [1, 50]");
+  if (values.count("clicks") && (clicks < 1 || clicks > 50))
+    throw Error("--clicks must lie in [1, 50], got " + std::to_string(clicks));
   if (clicks > 0 && suite == "psb")
     throw Error("--clicks: the click protocol runs on the synthetic and osd suites only");
   std::set<std::string> only;

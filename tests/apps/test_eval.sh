@@ -26,6 +26,22 @@ synthetic)
     grep -q "grabcut3d_eval: " "$work/err" || { echo "no message for $args"; exit 1; }
   done
   [ ! -e "$work/bad2/summary.json" ] && [ ! -e "$work/bad3/summary.json" ]
+  # The click protocol alone: two clicks per case, the tables, IoU after 0, 1, 2 clicks.
+  "$eval_bin" --suite synthetic --data "$work/data" --out "$work/clicks" --methods none \
+    --clicks 2 2> "$work/clicks.log"
+  grep -q "clicks: IoU" "$work/clicks.log" || { echo "no click progress on stderr"; exit 1; }
+  grep -q "| test | 2 | " "$work/clicks/clicks.md" || { echo "clicks.md lacks the test row"; exit 1; }
+  grep -q "NoC@90" "$work/clicks/clicks.md" || { echo "clicks.md lacks NoC@90"; exit 1; }
+  [ "$(head -n 1 "$work/clicks/clicks.csv" | tr ',' '\n' | grep -c '^iou_')" -eq 3 ] ||
+    { echo "clicks.csv: not three IoU columns"; exit 1; }
+  for args in "--clicks 0" "--clicks 99" "--clicks 2 --click-radius -1"; do
+    set +e
+    "$eval_bin" --suite synthetic --data "$work/data" --out "$work/bad4" --methods none $args \
+      2> "$work/err"
+    status=$?
+    set -e
+    [ $status -eq 2 ] || { echo "exit $status for $args"; exit 1; }
+  done
   ;;
 osd)
   [ -f "$shared/osd/test0.pcd" ] || { echo "SKIP: $shared/osd/test0.pcd is absent"; exit 77; }
