@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Every figure of docs/evaluation.md: builds grabcut3d and grabcut3d_eval (Release, scripts/build.sh),
-# generates the synthetic scenes, runs the learn-part sweeps and the three suites into out/.
-# Needs ../shared/datasets (OSD, PSB). About 30 minutes on the 2-core machine, single thread.
+# generates the synthetic scenes, runs the learn-part sweeps, the three suites and the
+# corrective-click protocol into out/. Needs ../shared/datasets (OSD, PSB). About 33 minutes on
+# the 2-core machine, single thread.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
@@ -28,4 +29,16 @@ ln -sf "$root/$D"/osd/learn*.pcd data/osd_learn/
   --mincut-sigma 0.02 --lccp-margin 0.1 --lccp-concavity 5
 "$E" --suite psb --data $D/psb --out out/psb \
   --methods box_only,grabcut3d,grabcut3d_one_iteration,grabcut3d_paper,pcl_mincut,pcl_lccp
-echo "evaluate.sh: tables in out/{osd,synthetic,psb}/summary.md, sweeps in out/*_sweep/sweep.md"
+# 3. corrective clicks: the simulated user (5 clicks) with the defaults, then the disc ablation
+"$E" --suite osd --data $D/osd --out out/osd_clicks --methods none --clicks 5
+"$E" --suite synthetic --data data/synthetic --out out/synthetic_clicks --methods none --clicks 5
+for r in 0 1; do
+  "$E" --suite osd --data $D/osd --out out/osd_clicks_r$r --methods none --clicks 5 --click-radius $r
+  "$E" --suite synthetic --data data/synthetic --out out/synthetic_clicks_r$r --methods none \
+    --clicks 5 --click-radius $r
+done
+"$E" --suite osd --data $D/osd --out out/osd_clicks_crease2 --methods none --clicks 5 --click-crease 2
+"$E" --suite synthetic --data data/synthetic --out out/synthetic_clicks_crease2 --methods none \
+  --clicks 5 --click-crease 2
+echo "evaluate.sh: tables in out/{osd,synthetic,psb}/summary.md, sweeps in out/*_sweep/sweep.md," \
+  "clicks in out/*_clicks*/clicks.md"
