@@ -308,6 +308,12 @@ TEST(ClickPrompt, ErrorsNameTheClick) {
   } catch (const Error& error) {
     EXPECT_NE(std::string(error.what()).find("click 2: pixel"), std::string::npos) << error.what();
   }
+  // After the failures, a good click is picked afresh (nothing stale from the failed runs).
+  grabcut.setClicks({good});
+  grabcut.segment(faces);
+  ASSERT_EQ(grabcut.getClickedFaces().size(), 1u);
+  EXPECT_EQ(grabcut.getClickedFaces()[0], pickFace(viewOfMeshArrays(scene.mesh), good));
+  EXPECT_EQ(grabcut.getResult().labels[grabcut.getClickedFaces()[0]], 1);
   GrabCut3DMesh from_graph;
   from_graph.setInputGraph(std::make_shared<SurfaceGraph>(buildFaceGraph(scene.mesh)));
   from_graph.setBoxes({box});

@@ -17,15 +17,17 @@ namespace grabcut3d {
 
 namespace {
 
+bool sameCamera(const PinholeCamera& p, const PinholeCamera& q) {
+  return p.width == q.width && p.height == q.height && p.fx == q.fx && p.fy == q.fy &&
+         p.cx == q.cx && p.cy == q.cy && p.world_to_camera == q.world_to_camera;
+}
+
 bool sameBoxes(const std::vector<BoxPrompt>& a, const std::vector<BoxPrompt>& b) {
   if (a.size() != b.size()) return false;
   for (std::size_t k = 0; k < a.size(); ++k) {
-    const PinholeCamera &p = a[k].camera, &q = b[k].camera;
     const PixelRect &r = a[k].rect, &s = b[k].rect;
-    if (p.width != q.width || p.height != q.height || p.fx != q.fx || p.fy != q.fy ||
-        p.cx != q.cx || p.cy != q.cy || p.world_to_camera != q.world_to_camera ||
-        r.u_min != s.u_min || r.v_min != s.v_min || r.u_max != s.u_max || r.v_max != s.v_max ||
-        a[k].depth != b[k].depth)
+    if (!sameCamera(a[k].camera, b[k].camera) || r.u_min != s.u_min || r.v_min != s.v_min ||
+        r.u_max != s.u_max || r.v_max != s.v_max || a[k].depth != b[k].depth)
       return false;
   }
   return true;
@@ -52,6 +54,8 @@ void GrabCut3DMesh::setInputMesh(const pcl::PolygonMesh::ConstPtr& mesh) {
   graph_from_user_ = false;
   input_timings_.clear();
   region_cache_ = {};
+  picked_.clear();
+  clicked_faces_.clear();
 }
 
 void GrabCut3DMesh::setInputPolyData(const vtkSmartPointer<vtkPolyData>& polydata) {
@@ -108,9 +112,16 @@ void GrabCut3DMesh::initCompute() {
 }
 
 void GrabCut3DMesh::pickClicks() {
+  // The clicks picked last time keep their faces (one pass over the mesh per new click).
+  const std::vector<std::int64_t> previous = std::move(clicked_faces_);
+  const std::vector<Click> picked = std::move(picked_);
   clicked_faces_.clear();
+  picked_.clear();  // until every click is picked (a click that hits nothing throws)
   for (std::size_t c = 0; c < clicks_.size(); ++c) {
-    const std::int64_t face = pickFace(*view_, clicks_[c]);
+    const bool known = c < previous.size() && c < picked.size() &&
+                       sameCamera(picked[c].camera, clicks_[c].camera) &&
+                       picked[c].pixel == clicks_[c].pixel;
+    const std::int64_t face = known ? previous[c] : pickFace(*view_, clicks_[c]);
     if (face < 0) {
       throw Error("click " + std::to_string(c) + ": the ray through pixel (" +
                   std::to_string(clicks_[c].pixel.x()) + ", " +
@@ -118,6 +129,7 @@ void GrabCut3DMesh::pickClicks() {
     }
     clicked_faces_.push_back(face);
   }
+  picked_ = clicks_;
 }
 
 void GrabCut3DMesh::run() {

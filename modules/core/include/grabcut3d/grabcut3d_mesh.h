@@ -133,6 +133,7 @@ class GrabCut3DMesh {
   std::vector<BoxPrompt> boxes_;
   std::vector<Click> clicks_;
   std::vector<std::int64_t> clicked_faces_;
+  std::vector<Click> picked_;  // the clicks clicked_faces_ was picked for
   bool graph_reused_ = false;
   RegionCache region_cache_;
   Parameters parameters_;
