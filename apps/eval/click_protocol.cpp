@@ -73,7 +73,7 @@ void writeClickTables(const std::string& folder, const std::string& suite,
   nlohmann::json cases = nlohmann::json::array();
   for (const ClickCaseRow& r : rows) {
     csv << r.scene << "," << r.split << "," << r.object << "," << r.clicks << "," << r.direct_clicks
-        << "," << clicksToTarget(r) << "," << std::setprecision(4) << r.seconds;
+        << "," << r.kinds << "," << clicksToTarget(r) << "," << std::setprecision(4) << r.seconds;
     for (double v : r.iou) csv << "," << std::fixed << std::setprecision(4) << v;
     csv.unsetf(std::ios::fixed);
     std::string error = r.error;  // quoted, as CSV wants it

@@ -223,6 +223,10 @@ int main(int argc, char** argv) try {
       po::value(&click_parameters.click_disc_max_distance)
           ->default_value(click_parameters.click_disc_max_distance),
       "with --clicks: a disc does not cross links of distance D above this (inf: it does)")(
+      "click-background-reach",
+      po::value(&click_parameters.click_background_reach)
+          ->default_value(click_parameters.click_background_reach),
+      "with --clicks: the reach of a background click's evidence (0: constraints only)")(
       "gamma", po::value(&ours[0]), "grabcut3d_given: gamma (default the library's)")(
       "sigma-u", po::value(&ours[1]), "grabcut3d_given: sigma_u")("sigma-v", po::value(&ours[2]),
                                                                   "grabcut3d_given: sigma_v")(

@@ -34,6 +34,9 @@ synthetic)
   grep -q "NoC@90" "$work/clicks/clicks.md" || { echo "clicks.md lacks NoC@90"; exit 1; }
   [ "$(head -n 1 "$work/clicks/clicks.csv" | tr ',' '\n' | grep -c '^iou_')" -eq 3 ] ||
     { echo "clicks.csv: not three IoU columns"; exit 1; }
+  # Every row has the header's number of fields (the error field is the last, empty here).
+  awk -F, 'NR == 1 { n = NF } NR > 1 && NF != n { bad = 1 } END { exit bad }' \
+    "$work/clicks/clicks.csv" || { echo "clicks.csv: rows and header disagree"; exit 1; }
   for args in "--clicks 0" "--clicks 99" "--clicks 2 --click-radius -1"; do
     set +e
     "$eval_bin" --suite synthetic --data "$work/data" --out "$work/bad4" --methods none $args \

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <iostream>
 #include <optional>
 #include <random>
@@ -156,6 +157,38 @@ TEST(ClickPrompt, EveryClickedNodeGetsItsLabelInTheSolver) {
   }
 }
 
+// A background click is evidence, not only a constraint: on a flat grid whose inner square is
+// F, a background click at the centre clears more than its disc, and the more the further
+// the evidence reaches; without evidence (reach 0) only the disc changes.
+TEST(ClickPrompt, BackgroundClickEvidenceClearsMoreThanItsDisc) {
+  auto graph = std::make_shared<SurfaceGraph>(buildFaceGraph(testing::grid(24, 24)));
+  std::vector<std::uint8_t> inner(graph->numNodes());
+  for (std::int32_t i = 0; i < graph->numNodes(); ++i) {
+    const Eigen::Vector3d& p = graph->positions[i];
+    inner[i] = p.x() > 2 && p.x() < 22 && p.y() > 2 && p.y() < 22;
+  }
+  const std::int32_t centre = 2 * (12 * 24 + 12);
+  auto cleared = [&](double reach) {
+    Parameters parameters;
+    parameters.click_background_reach = reach;
+    parameters.gamma = 0.5;  // a weak smoothness: the box alone takes F's inside
+    const GrabCutSolver solver(graph, parameters);
+    const std::vector<std::uint8_t> before = solver.segment(inner, {}, {}).labels;
+    EXPECT_GT(std::count(before.begin(), before.end(), 1), 100);
+    const std::vector<std::uint8_t> after = solver.segment(inner, {}, {{centre, false}}).labels;
+    std::int64_t count = 0;
+    for (std::size_t i = 0; i < after.size(); ++i) count += before[i] && !after[i];
+    EXPECT_EQ(after[centre], 0);
+    return count;
+  };
+  const std::int64_t disc = static_cast<std::int64_t>(
+      geodesicDisc(*graph, centre, medianLinkLength(*graph, inner)).size());
+  EXPECT_EQ(cleared(0.0), disc);
+  const std::int64_t one = cleared(1.0), two = cleared(2.0);
+  EXPECT_GT(one, disc);
+  EXPECT_GT(two, one);
+}
+
 // The click a user would make at the centre of `mask` (largestErrorCentre of nothing found),
 // from `camera`; none when that face is hidden.
 std::optional<Click> clickAtCentre(const MeshView& view, const SurfaceGraph& graph,
@@ -187,11 +220,14 @@ TEST(ClickPrompt, ClicksInTheMeshClassHoldOnTheBoxRegionAndTheWholeGraph) {
   // An object click inside the box (first: its disc lies within F), one on the part of the
   // object the box cut off, background clicks on the floor in the box and on another object.
   std::vector<Click> clicks;
-  for (const auto& [mask, object] : {std::pair{in_box, true}, std::pair{out_box, true},
-                                     std::pair{floor_in_box, false}, std::pair{other, false}}) {
-    const std::optional<Click> click = clickAtCentre(view, graph, camera, mask, object);
+  std::size_t outside_click = 0;  // the count of clicks once the one outside the box is added
+  const std::vector<std::uint8_t>* masks[] = {&in_box, &out_box, &floor_in_box, &other};
+  for (int m = 0; m < 4; ++m) {
+    const std::optional<Click> click = clickAtCentre(view, graph, camera, *masks[m], m < 2);
     if (click) clicks.push_back(*click);
+    if (click && m == 1) outside_click = clicks.size();
   }
+  ASSERT_GT(outside_click, 0u) << "the part of the object outside the box is hidden";
   ASSERT_GE(clicks.size(), 3u);
 
   GrabCut3DMesh region, whole;
@@ -213,6 +249,8 @@ TEST(ClickPrompt, ClicksInTheMeshClassHoldOnTheBoxRegionAndTheWholeGraph) {
     EXPECT_DOUBLE_EQ(region.getResult().energy, whole.getResult().energy);
     EXPECT_TRUE(whole.getGraphReused());
     if (count == 1) EXPECT_TRUE(region.getGraphReused());  // the disc is inside F
+    // The click outside the box: the region grows for it, its graph is rebuilt.
+    if (count == outside_click) EXPECT_FALSE(region.getGraphReused());
     ASSERT_EQ(region.getClickedFaces().size(), count);
     for (std::size_t c = 0; c < count; ++c) {
       const std::int64_t face = region.getClickedFaces()[c];

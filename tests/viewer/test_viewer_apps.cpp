@@ -260,9 +260,9 @@ TEST_F(ViewerApps, ReplayedClicksCorrectTheBoxAndTheSavedPromptKeepsThem) {
       0)
       << readText(out + "/viewer.log");
   const std::string log = readText(out + "/viewer.log");
-  // The box's corner click's disc reaches out of the box region (which grows for it); the
-  // object click's lies inside: its graph is the one already built.
-  EXPECT_NE(log.find("1 box + 1 click |"), std::string::npos) << log;
+  // Both clicks' discs lie inside the box region: the cut runs again on the graph built for
+  // the box.
+  EXPECT_NE(log.find("1 box + 1 click (graph reused) |"), std::string::npos) << log;
   EXPECT_NE(log.find("1 box + 2 clicks (graph reused) |"), std::string::npos) << log;
 
   const Prompt saved = readPromptWithClicks(out + "/object.prompt.json");

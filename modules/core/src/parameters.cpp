@@ -32,6 +32,8 @@ void validateParameters(const Parameters& p) {
           p.click_radius_links, "a finite value >= 0");
   require(p.click_disc_max_distance > 0.0, "click_disc_max_distance", p.click_disc_max_distance,
           "a value > 0 (infinity for plain geodesic discs)");
+  require(std::isfinite(p.click_background_reach) && p.click_background_reach >= 0.0,
+          "click_background_reach", p.click_background_reach, "a finite value >= 0");
   require(p.max_iterations >= 1 && p.max_iterations <= 1000, "max_iterations", p.max_iterations,
           "an integer in [1, 1000]");
 }

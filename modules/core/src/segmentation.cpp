@@ -1,7 +1,9 @@
 #include "grabcut3d/segmentation.h"
 
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <queue>
 
 #include "grabcut3d/click_prompt.h"
 #include "grabcut3d/component_filter.h"
@@ -71,8 +73,9 @@ class FlowNetwork {
       } else if (forced == 0) {
         flow_.setTerminalCapacities(static_cast<int>(v), 0.0, kInfinity);
       } else if (foreground[i]) {
+        const double object_cost = data.object_cost.empty() ? 0.0 : data.object_cost[i];
         flow_.setTerminalCapacities(static_cast<int>(v), data.background_cost[i],
-                                    boundary_capacity_[v]);
+                                    boundary_capacity_[v] + object_cost);
       } else {
         flow_.setTerminalCapacities(static_cast<int>(v), 0.0,
                                     background_cost_ + boundary_capacity_[v]);
@@ -113,6 +116,41 @@ class FlowNetwork {
   MaxFlow flow_;
 };
 
+// Background clicks as evidence (Parameters::click_background_reach): a node of F at shortest
+// path c (link lengths D) from a background-clicked disc, through F and the discs, costs
+// exp(-c / (reach <g>)) to call object.
+void addBackgroundClickEvidence(const SurfaceGraph& graph, const EdgeWeights& weights,
+                                const std::vector<std::uint8_t>& foreground,
+                                const std::vector<std::int8_t>& constraints, double reach_scale,
+                                DataTerm& data) {
+  if (constraints.empty() || !(reach_scale > 0.0) || !(data.mean_path_distance > 0.0)) return;
+  const std::int32_t n = graph.numNodes();
+  std::vector<double> distance(n, std::numeric_limits<double>::infinity());
+  using Entry = std::pair<double, std::int32_t>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+  for (std::int32_t i = 0; i < n; ++i)
+    if (constraints[i] == 0) distance[i] = 0.0, queue.emplace(0.0, i);
+  if (queue.empty()) return;
+  const double reach = reach_scale * data.mean_path_distance;
+  data.object_cost.assign(n, 0.0);
+  while (!queue.empty()) {
+    const auto [d, i] = queue.top();
+    queue.pop();
+    if (d > distance[i]) continue;
+    if (foreground[i]) data.object_cost[i] = std::exp(-d / reach);
+    for (std::int64_t k = graph.offsets[i]; k < graph.offsets[i + 1]; ++k) {
+      const std::int32_t j = graph.neighbors[k];
+      const double through = d + weights.distance[k];
+      // Beyond 20 reaches the evidence is below 1e-8: not worth the search.
+      if ((foreground[j] || constraints[j] == 0) && through < distance[j] &&
+          through < 20.0 * reach) {
+        distance[j] = through;
+        queue.emplace(through, j);
+      }
+    }
+  }
+}
+
 std::int64_t countSet(const std::vector<std::uint8_t>& mask) {
   std::int64_t count = 0;
   for (std::uint8_t m : mask) count += m ? 1 : 0;
@@ -127,6 +165,7 @@ double segmentationEnergy(const SurfaceGraph& graph, const EdgeWeights& weights,
   double data_energy = 0.0, smoothness_energy = 0.0;
   for (std::int32_t i = 0; i < graph.numNodes(); ++i) {
     if (foreground[i] && !labels[i]) data_energy += data.background_cost[i];
+    if (foreground[i] && labels[i] && !data.object_cost.empty()) data_energy += data.object_cost[i];
     if (!foreground[i] && labels[i]) data_energy += parameters.hard_background_cost;
     for (std::int64_t k = graph.offsets[i]; k < graph.offsets[i + 1]; ++k) {
       const std::int32_t j = graph.neighbors[k];
@@ -223,7 +262,9 @@ SegmentationResult GrabCutSolver::segment(const std::vector<std::uint8_t>& initi
   std::vector<double> part_weight;
   double data_seconds = 0.0, flow_seconds = 0.0, filter_seconds = 0.0;
   while (result.iterations < parameters_.max_iterations) {
-    const DataTerm data = computeDataTerm(graph, result.weights, foreground, parameters_);
+    DataTerm data = computeDataTerm(graph, result.weights, foreground, parameters_);
+    addBackgroundClickEvidence(graph, result.weights, foreground, constraints,
+                               parameters_.click_background_reach, data);
     network.setDataTerm(data, foreground, constraints);
     network.setWarmStart(data);
     data_seconds += watch.lap();

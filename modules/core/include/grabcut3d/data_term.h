@@ -23,6 +23,9 @@ struct DataTerm {
   std::vector<std::int32_t> toward_background;
   /// The nodes of F with a finite g in the order Dijkstra settled them (increasing g).
   std::vector<std::int32_t> settle_order;
+  /// U(l = 1) of nodes of F: empty (0 everywhere, the paper's term) unless background clicks
+  /// add their evidence (GrabCutSolver::segment with clicks, Parameters::click_background_reach).
+  std::vector<double> object_cost;
 };
 
 /// Multi-source Dijkstra from B into F: every node of F that touches B starts at the length of

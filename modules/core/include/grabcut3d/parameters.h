@@ -47,15 +47,23 @@ struct Parameters {
   double hidden_part_weight = 0.25;
   /// Corrective clicks (click_prompt.h): the radius of the geodesic disc around a clicked face
   /// that takes the click's label, in median link lengths of the box's F (the sampling distance
-  /// of the surface; medianLinkLength). 3 makes a disc of a few dozen faces on a mesh of even
-  /// triangles: enough to anchor the label, small enough to stay on the clicked object. 0: the
-  /// clicked face alone.
-  double click_radius_links = 3.0;
+  /// of the surface; medianLinkLength). 1: the clicked face and the faces around it, small enough
+  /// to stay on the clicked object near its edge (3 spills across it; docs/evaluation.md has
+  /// the measurements). 0: the clicked face alone.
+  double click_radius_links = 1.0;
   /// Corrective clicks: a disc does not cross a link whose distance D (mean about 1 over F's
   /// links, see alpha) exceeds this, so that a click near the object's edge does not force the
   /// neighbouring surface across a crease. Infinity (the default): plain geodesic discs; 2
   /// helps the generated scenes and hurts the Kinect frames more (docs/evaluation.md).
   double click_disc_max_distance = std::numeric_limits<double>::infinity();
+  /// Corrective clicks: a background click is evidence against the surface around it, not only
+  /// a constraint on its disc: a face of F at shortest path c (link lengths D, through F and the
+  /// background discs) from a background-clicked disc costs exp(-c / (reach * <g>)) to call
+  /// object (<g>: the data term's mean path length), so one click can clear a wide region that
+  /// the smoothness ties to the object. 0: the constraints alone. 1 was fixed on the learn
+  /// parts (docs/evaluation.md: 2 clears the Kinect frames faster and wrecks the generated
+  /// scenes, whose clean surfaces have short links).
+  double click_background_reach = 1.0;
 };
 
 /// Throws grabcut3d::Error naming the first parameter out of its range.

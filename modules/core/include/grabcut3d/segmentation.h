@@ -33,7 +33,7 @@ struct SegmentationResult {
 
 /// E(L) = sum_f U(l_f) + gamma * sum over undirected links with different labels of
 /// exp(-D / sigma_v), for the data term of `foreground` (F; the rest is B with cost K for
-/// the label 1, infinite by default).
+/// the label 1, infinite by default; F's cost of the label 1 is data.object_cost, 0 when empty).
 double segmentationEnergy(const SurfaceGraph& graph, const EdgeWeights& weights,
                           const DataTerm& data, const std::vector<std::uint8_t>& foreground,
                           const std::vector<std::uint8_t>& labels, const Parameters& parameters);
@@ -61,8 +61,9 @@ class GrabCutSolver {
   /// to their terminal by an infinite capacity, and the component filter keeps the parts
   /// holding the object-clicked nodes besides the heaviest (a disc's other nodes keep their
   /// label, but their parts are not kept for them). The normalisers, the filter's scales and the
-  /// visibility test still come from the boxes' F alone. The graph is the solver's: a new
-  /// click is one more call on the same solver.
+  /// visibility test still come from the boxes' F alone. Background clicks also add evidence:
+  /// F's faces near them cost something to call object (Parameters::click_background_reach). The
+  /// graph is the solver's: a new click is one more call on the same solver.
   SegmentationResult segment(const std::vector<std::uint8_t>& initial_foreground,
                              const std::vector<BoxPrompt>& boxes,
                              const std::vector<ClickSeed>& clicks) const;
