@@ -29,16 +29,23 @@ ln -sf "$root/$D"/osd/learn*.pcd data/osd_learn/
   --mincut-sigma 0.02 --lccp-margin 0.1 --lccp-concavity 5
 "$E" --suite psb --data $D/psb --out out/psb \
   --methods box_only,grabcut3d,grabcut3d_one_iteration,grabcut3d_paper,pcl_mincut,pcl_lccp
-# 3. corrective clicks: the simulated user (5 clicks) with the defaults, then the disc ablation
+# 3. corrective clicks: the simulated user (5 clicks) with the defaults, then the ablation
 "$E" --suite osd --data $D/osd --out out/osd_clicks --methods none --clicks 5
 "$E" --suite synthetic --data data/synthetic --out out/synthetic_clicks --methods none --clicks 5
-for r in 0 1; do
+for r in 0 3; do
   "$E" --suite osd --data $D/osd --out out/osd_clicks_r$r --methods none --clicks 5 --click-radius $r
   "$E" --suite synthetic --data data/synthetic --out out/synthetic_clicks_r$r --methods none \
     --clicks 5 --click-radius $r
 done
-"$E" --suite osd --data $D/osd --out out/osd_clicks_crease2 --methods none --clicks 5 --click-crease 2
-"$E" --suite synthetic --data data/synthetic --out out/synthetic_clicks_crease2 --methods none \
-  --clicks 5 --click-crease 2
+"$E" --suite osd --data $D/osd --out out/osd_clicks_r3_crease2 --methods none --clicks 5 \
+  --click-radius 3 --click-crease 2
+"$E" --suite synthetic --data data/synthetic --out out/synthetic_clicks_r3_crease2 --methods none \
+  --clicks 5 --click-radius 3 --click-crease 2
+for b in 0 2; do
+  "$E" --suite osd --data $D/osd --out out/osd_clicks_reach$b --methods none --clicks 5 \
+    --click-background-reach $b
+  "$E" --suite synthetic --data data/synthetic --out out/synthetic_clicks_reach$b --methods none \
+    --clicks 5 --click-background-reach $b
+done
 echo "evaluate.sh: tables in out/{osd,synthetic,psb}/summary.md, sweeps in out/*_sweep/sweep.md," \
   "clicks in out/*_clicks*/clicks.md"
