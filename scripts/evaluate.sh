@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Every figure of docs/evaluation.md: builds grabcut3d and grabcut3d_eval (Release, scripts/build.sh),
-# generates the synthetic scenes, runs the learn-part sweeps and the three suites into out/.
-# Needs ../shared/datasets (OSD, PSB). About 30 minutes on the 2-core machine, single thread.
+# generates the synthetic scenes, runs the learn-part sweeps, the three suites and the
+# corrective-click protocol into out/. Needs ../shared/datasets (OSD, PSB). About 33 minutes on
+# the 2-core machine, single thread.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
@@ -41,5 +42,23 @@ ours=grabcut3d,grabcut3d_paper,grabcut3d_one_iteration,grabcut3d_without_visibil
 "$E" --suite osd --data $D/osd --out out/osd_ablation --ablation --jitter --methods $ours,grabcut3d_colour
 "$E" --suite synthetic --data data/synthetic --out out/synthetic_ablation --ablation --jitter --methods $ours
 "$E" --suite psb --data $D/psb --out out/psb_ablation --ablation --methods $ours
-echo "evaluate.sh: tables in out/{osd,synthetic,psb}/summary.md, sweeps in out/*_sweep/sweep.md,"
-echo "the ablation in out/*_ablation/summary.md"
+# 5. corrective clicks: the simulated user (5 clicks) with the defaults, then the ablation
+"$E" --suite osd --data $D/osd --out out/osd_clicks --methods none --clicks 5
+"$E" --suite synthetic --data data/synthetic --out out/synthetic_clicks --methods none --clicks 5
+for r in 0 3; do
+  "$E" --suite osd --data $D/osd --out out/osd_clicks_r$r --methods none --clicks 5 --click-radius $r
+  "$E" --suite synthetic --data data/synthetic --out out/synthetic_clicks_r$r --methods none \
+    --clicks 5 --click-radius $r
+done
+"$E" --suite osd --data $D/osd --out out/osd_clicks_r3_crease2 --methods none --clicks 5 \
+  --click-radius 3 --click-crease 2
+"$E" --suite synthetic --data data/synthetic --out out/synthetic_clicks_r3_crease2 --methods none \
+  --clicks 5 --click-radius 3 --click-crease 2
+for b in 0 2; do
+  "$E" --suite osd --data $D/osd --out out/osd_clicks_reach$b --methods none --clicks 5 \
+    --click-background-reach $b
+  "$E" --suite synthetic --data data/synthetic --out out/synthetic_clicks_reach$b --methods none \
+    --clicks 5 --click-background-reach $b
+done
+echo "evaluate.sh: tables in out/{osd,synthetic,psb}/summary.md, sweeps in out/*_sweep/sweep.md," \
+  "the ablation in out/*_ablation/summary.md, clicks in out/*_clicks*/clicks.md"

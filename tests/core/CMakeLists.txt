@@ -4,6 +4,7 @@ grabcut3d_add_test(test_core
     test_box_region.cpp
     test_colour_model.cpp
     test_colour_term.cpp
+    test_click_prompt.cpp
     test_component_filter.cpp
     test_visibility.cpp
     test_data_term.cpp

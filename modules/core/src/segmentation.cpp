@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <queue>
 
+#include "grabcut3d/click_prompt.h"
 #include "grabcut3d/component_filter.h"
 #include "grabcut3d/error.h"
 #include "grabcut3d/max_flow.h"
@@ -59,15 +62,25 @@ class FlowNetwork {
   /// Terminal capacities for the data term of F: cutting source->f pays U(0) of F faces,
   /// cutting f->sink pays the label 1 (K on B, the links into fixed background on F). The
   /// colour term's two costs enter as their difference on one side (the same cut, less flow).
+  /// Clicked nodes (`constraints`, empty or -1: free) are tied to their terminal by an infinite
+  /// capacity: 1 to the source (they are in F), 0 to the sink.
   void setDataTerm(const DataTerm& data, const ColourTerm& colour,
-                   const std::vector<std::uint8_t>& foreground) {
+                   const std::vector<std::uint8_t>& foreground,
+                   const std::vector<std::int8_t>& constraints) {
+    constexpr double kInfinity = std::numeric_limits<double>::infinity();
     for (std::size_t v = 0; v < graph_node_.size(); ++v) {
       const std::int32_t i = graph_node_[v];
-      if (foreground[i]) {
+      const std::int8_t forced = constraints.empty() ? -1 : constraints[i];
+      if (forced == 1) {
+        flow_.setTerminalCapacities(static_cast<int>(v), kInfinity, boundary_capacity_[v]);
+      } else if (forced == 0) {
+        flow_.setTerminalCapacities(static_cast<int>(v), 0.0, kInfinity);
+      } else if (foreground[i]) {
         const double excess = colour.excess(i);
+        const double object_cost = data.object_cost.empty() ? 0.0 : data.object_cost[i];
         flow_.setTerminalCapacities(static_cast<int>(v),
                                     data.background_cost[i] + std::max(excess, 0.0),
-                                    boundary_capacity_[v] + std::max(-excess, 0.0));
+                                    boundary_capacity_[v] + object_cost + std::max(-excess, 0.0));
       } else {
         flow_.setTerminalCapacities(static_cast<int>(v), 0.0,
                                     background_cost_ + boundary_capacity_[v]);
@@ -108,6 +121,41 @@ class FlowNetwork {
   MaxFlow flow_;
 };
 
+// Background clicks as evidence (Parameters::click_background_reach): a node of F at shortest
+// path c (link lengths D) from a background-clicked disc, through F and the discs, costs
+// exp(-c / (reach <g>)) to call object.
+void addBackgroundClickEvidence(const SurfaceGraph& graph, const EdgeWeights& weights,
+                                const std::vector<std::uint8_t>& foreground,
+                                const std::vector<std::int8_t>& constraints, double reach_scale,
+                                DataTerm& data) {
+  if (constraints.empty() || !(reach_scale > 0.0) || !(data.mean_path_distance > 0.0)) return;
+  const std::int32_t n = graph.numNodes();
+  std::vector<double> distance(n, std::numeric_limits<double>::infinity());
+  using Entry = std::pair<double, std::int32_t>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+  for (std::int32_t i = 0; i < n; ++i)
+    if (constraints[i] == 0) distance[i] = 0.0, queue.emplace(0.0, i);
+  if (queue.empty()) return;
+  const double reach = reach_scale * data.mean_path_distance;
+  data.object_cost.assign(n, 0.0);
+  while (!queue.empty()) {
+    const auto [d, i] = queue.top();
+    queue.pop();
+    if (d > distance[i]) continue;
+    if (foreground[i]) data.object_cost[i] = std::exp(-d / reach);
+    for (std::int64_t k = graph.offsets[i]; k < graph.offsets[i + 1]; ++k) {
+      const std::int32_t j = graph.neighbors[k];
+      const double through = d + weights.distance[k];
+      // Beyond 20 reaches the evidence is below 1e-8: not worth the search.
+      if ((foreground[j] || constraints[j] == 0) && through < distance[j] &&
+          through < 20.0 * reach) {
+        distance[j] = through;
+        queue.emplace(through, j);
+      }
+    }
+  }
+}
+
 std::int64_t countSet(const std::vector<std::uint8_t>& mask) {
   std::int64_t count = 0;
   for (std::uint8_t m : mask) count += m ? 1 : 0;
@@ -125,6 +173,7 @@ double segmentationEnergy(const SurfaceGraph& graph, const EdgeWeights& weights,
     if (foreground[i] && !labels[i]) data_energy += data.background_cost[i];
     if (foreground[i] && colour.active())
       data_energy += labels[i] ? colour.object_cost[i] : colour.background_cost[i];
+    if (foreground[i] && labels[i] && !data.object_cost.empty()) data_energy += data.object_cost[i];
     if (!foreground[i] && labels[i]) data_energy += parameters.hard_background_cost;
     for (std::int64_t k = graph.offsets[i]; k < graph.offsets[i + 1]; ++k) {
       const std::int32_t j = graph.neighbors[k];
@@ -144,12 +193,7 @@ GrabCutSolver::GrabCutSolver(std::shared_ptr<const SurfaceGraph> graph,
 GrabCutSolver::~GrabCutSolver() = default;
 
 SegmentationResult GrabCutSolver::segment(const std::vector<BoxPrompt>& boxes) const {
-  Stopwatch watch;
-  const std::vector<std::uint8_t> inside = insideAllFrusta(graph_->positions, boxes);
-  const double frustum_seconds = watch.lap();
-  SegmentationResult result = segment(inside, boxes);
-  result.timings.insert(result.timings.begin(), {"frustum", frustum_seconds});
-  return result;
+  return segment(boxes, {});
 }
 
 SegmentationResult GrabCutSolver::segment(
@@ -159,6 +203,22 @@ SegmentationResult GrabCutSolver::segment(
 
 SegmentationResult GrabCutSolver::segment(const std::vector<std::uint8_t>& initial_foreground,
                                           const std::vector<BoxPrompt>& boxes) const {
+  return segment(initial_foreground, boxes, {});
+}
+
+SegmentationResult GrabCutSolver::segment(const std::vector<BoxPrompt>& boxes,
+                                          const std::vector<ClickSeed>& clicks) const {
+  Stopwatch watch;
+  const std::vector<std::uint8_t> inside = insideAllFrusta(graph_->positions, boxes);
+  const double frustum_seconds = watch.lap();
+  SegmentationResult result = segment(inside, boxes, clicks);
+  result.timings.insert(result.timings.begin(), {"frustum", frustum_seconds});
+  return result;
+}
+
+SegmentationResult GrabCutSolver::segment(const std::vector<std::uint8_t>& initial_foreground,
+                                          const std::vector<BoxPrompt>& boxes,
+                                          const std::vector<ClickSeed>& clicks) const {
   const SurfaceGraph& graph = *graph_;
   if (initial_foreground.size() != static_cast<std::size_t>(graph.numNodes())) {
     throw Error("segment: the initial foreground has " + std::to_string(initial_foreground.size()) +
@@ -167,13 +227,35 @@ SegmentationResult GrabCutSolver::segment(const std::vector<std::uint8_t>& initi
   SegmentationResult result;
   result.initial_foreground = countSet(initial_foreground);
   Stopwatch watch;
+  // The box's F alone sets the normalisers and the sampling distance: clicks change neither.
   result.weights = computeEdgeWeights(graph, parameters_, initial_foreground);
   result.timings.emplace_back("weights", watch.lap());
-  FlowNetwork network(graph, result.weights, initial_foreground, parameters_);
+  const double link_length = parameters_.keep_largest_component || !clicks.empty()
+                                 ? medianLinkLength(graph, initial_foreground)
+                                 : 0.0;
+  // Clicks: their discs join F (object) or leave it (background), and stay tied to their label.
+  std::vector<std::int8_t> constraints;
+  std::vector<std::int32_t> object_clicks;
+  std::vector<std::uint8_t> foreground = initial_foreground;
+  if (!clicks.empty()) {
+    std::vector<std::uint8_t> crossable(graph.neighbors.size());
+    for (std::size_t k = 0; k < crossable.size(); ++k)
+      crossable[k] = result.weights.distance[k] <= parameters_.click_disc_max_distance;
+    constraints =
+        clickConstraints(graph, clicks, parameters_.click_radius_links * link_length, crossable);
+    for (std::size_t i = 0; i < constraints.size(); ++i) {
+      if (constraints[i] < 0) continue;
+      foreground[i] = static_cast<std::uint8_t>(constraints[i]);
+    }
+    // The filter keeps the parts of the clicked faces themselves; a disc that spills over an
+    // edge of the object onto a pocket of floor must not keep that pocket.
+    for (const ClickSeed& seed : clicks)
+      if (constraints[seed.node] == 1) object_clicks.push_back(seed.node);
+    result.timings.emplace_back("clicks", watch.lap());
+  }
+  FlowNetwork network(graph, result.weights, foreground, parameters_);
   result.timings.emplace_back("graph_build", watch.lap());
 
-  const double link_length =
-      parameters_.keep_largest_component ? medianLinkLength(graph, initial_foreground) : 0.0;
   const double hole_bridge = parameters_.hole_bridge_links * link_length;
   // Parts are weighed by the data term's cost, the faces the box cameras cannot see less.
   std::vector<double> hidden_factor;
@@ -191,13 +273,14 @@ SegmentationResult GrabCutSolver::segment(const std::vector<std::uint8_t>& initi
       use_colour ? colourSampleRegion(graph, initial_foreground) : std::vector<std::uint8_t>();
   std::vector<double> part_weight;
   double data_seconds = 0.0, flow_seconds = 0.0, filter_seconds = 0.0;
-  std::vector<std::uint8_t> foreground = initial_foreground;
   while (result.iterations < parameters_.max_iterations) {
-    const DataTerm data = computeDataTerm(graph, result.weights, foreground, parameters_);
+    DataTerm data = computeDataTerm(graph, result.weights, foreground, parameters_);
+    addBackgroundClickEvidence(graph, result.weights, foreground, constraints,
+                               parameters_.click_background_reach, data);
     const ColourTerm colour =
         use_colour ? computeColourTerm(graph, foreground, colour_samples, parameters_)
                    : ColourTerm();
-    network.setDataTerm(data, colour, foreground);
+    network.setDataTerm(data, colour, foreground, constraints);
     result.colour_active = result.colour_active || colour.active();
     network.setWarmStart(data);
     data_seconds += watch.lap();
@@ -209,8 +292,12 @@ SegmentationResult GrabCutSolver::segment(const std::vector<std::uint8_t>& initi
       for (std::int32_t i = 0; colour.active() && i < graph.numNodes(); ++i)
         part_weight[i] += std::max(colour.excess(i), 0.0);
       for (std::size_t i = 0; i < hidden_factor.size(); ++i) part_weight[i] *= hidden_factor[i];
-      labels = keepLargestComponent(graph, labels, part_weight, hole_bridge);
+      labels = keepLargestComponent(graph, labels, part_weight, hole_bridge, object_clicks);
     }
+    // The cut gives the constrained nodes their labels (infinite capacities) and the filter
+    // keeps the clicked nodes' parts; a disc node in a part the filter dropped gets it here.
+    for (std::size_t i = 0; i < constraints.size(); ++i)
+      if (constraints[i] >= 0) labels[i] = static_cast<std::uint8_t>(constraints[i]);
     filter_seconds += watch.lap();
     ++result.iterations;
     result.energy =

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "grabcut3d/box_prompt.h"
+#include "grabcut3d/click_prompt.h"
 #include "grabcut3d/colour_term.h"
 #include "grabcut3d/data_term.h"
 #include "grabcut3d/edge_weights.h"
@@ -36,8 +37,8 @@ struct SegmentationResult {
 
 /// E(L) = sum_f U(l_f) + gamma * sum over undirected links with different labels of
 /// exp(-D / sigma_v), for the data term of `foreground` (F; the rest is B with cost K for
-/// the label 1, infinite by default), plus the colour term's cost of each label of F when it
-/// is active.
+/// the label 1, infinite by default; F's cost of the label 1 is data.object_cost, 0 when empty),
+/// plus the colour term's cost of each label of F when it is active.
 double segmentationEnergy(const SurfaceGraph& graph, const EdgeWeights& weights,
                           const DataTerm& data, const std::vector<std::uint8_t>& foreground,
                           const std::vector<std::uint8_t>& labels, const Parameters& parameters,
@@ -59,6 +60,21 @@ class GrabCutSolver {
                              const std::vector<BoxPrompt>& boxes) const;
   /// F from the boxes' frusta (node positions), then segment(F).
   SegmentationResult segment(const std::vector<BoxPrompt>& boxes) const;
+  /// With corrective clicks resolved to nodes (click_prompt.h): each click's geodesic disc of
+  /// Parameters::click_radius_links median link lengths (of F's links) takes the click's label,
+  /// the clicked node itself always (clickConstraints). The discs of object clicks join F, those
+  /// of background clicks leave it; in every refinement iteration the constrained nodes are tied
+  /// to their terminal by an infinite capacity, and the component filter keeps the parts
+  /// holding the object-clicked nodes besides the heaviest (a disc's other nodes keep their
+  /// label, but their parts are not kept for them). The normalisers, the filter's scales and the
+  /// visibility test still come from the boxes' F alone. Background clicks also add evidence:
+  /// F's faces near them cost something to call object (Parameters::click_background_reach). The
+  /// graph is the solver's: a new click is one more call on the same solver.
+  SegmentationResult segment(const std::vector<std::uint8_t>& initial_foreground,
+                             const std::vector<BoxPrompt>& boxes,
+                             const std::vector<ClickSeed>& clicks) const;
+  SegmentationResult segment(const std::vector<BoxPrompt>& boxes,
+                             const std::vector<ClickSeed>& clicks) const;
 
   const Parameters& parameters() const { return parameters_; }
   const SurfaceGraph& graph() const { return *graph_; }
