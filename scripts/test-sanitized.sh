@@ -14,7 +14,7 @@ mkdir -p "$build"
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DGRABCUT3D_SANITIZE=ON \
   > "$build/configure.log" 2>&1 || { cat "$build/configure.log" >&2; exit 1; }
 cmake --build "$build" -j "${GRABCUT3D_JOBS:-2}" --target \
-  test_core test_synthetic test_evaluation test_cloud grabcut3d fuzz_prompt fuzz_segment
+  test_core test_synthetic test_evaluation test_cloud grabcut3d fuzz_prompt fuzz_segment fuzz_ply
 export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:halt_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 cd "$build"

@@ -230,7 +230,7 @@ check_viewer() {
     passed=$((passed + 1))
   fi
 }
-if [ -n "$viewer" ]; then
+if [ -n "$viewer" ] && [ -x "$viewer" ]; then
   for file in empty.ply zero_faces.ply points.obj nan.ply inf.ply range.ply truncated.ply lies.ply \
     huge.ply scene.xyz missing.ply folder.ply points_lie.vtk polygons_lie.vtk short.stl; do
     check_viewer "${file%.*}" "$file" "$file"
@@ -241,7 +241,7 @@ if [ -n "$viewer" ]; then
   check_viewer focal_not_positive "focal.json: box 0: camera fx and fy must be finite" square.ply \
     --prompt focal.json
 else
-  echo "SKIP the viewer's loader: grabcut3d_viewer was not built"
+  echo "SKIP the viewer's loader: grabcut3d_viewer was not built${viewer:+ ($viewer is missing)}"
 fi
 # --- clicks -----------------------------------------------------------------------------------
 # with_clicks NAME CLICKS: top.json with a "clicks" member.
