@@ -172,6 +172,19 @@ TEST(PlyReader, BrokenFilesAreNamed) {
   }
   EXPECT_NE(message(negative).find("list 'vertex_indices' has the count -1"), std::string::npos)
       << message(negative);
+  // A float count far beyond any integer type (found by fuzz_ply: its conversion was undefined).
+  const std::string huge_count = temporaryPath("huge_count.ply");
+  {
+    std::string text =
+        "ply\nformat binary_little_endian 1.0\nelement vertex 0\nproperty float x\n"
+        "property float y\nproperty float z\nelement face 1\n"
+        "property list float int vertex_indices\nend_header\n";
+    const float count = 3e32f;
+    text.append(reinterpret_cast<const char*>(&count), 4);
+    std::ofstream(huge_count, std::ios::binary) << text;
+  }
+  EXPECT_NE(message(huge_count).find("list 'vertex_indices' has the count"), std::string::npos)
+      << message(huge_count);
 
   // Counts the file cannot hold are refused before anything is sized by them; an element
   // without properties takes no bytes, whatever its count (found by fuzz_ply: a count of 7e10

@@ -1,5 +1,6 @@
 #include "grabcut3d/ply_reader.h"
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -201,11 +202,13 @@ class Cursor {
     }
     return 0;
   }
-  // A list's count, checked to be a whole non-negative number.
+  // A list's count, checked to be a whole number in [0, 2^32) (a float count type may hold
+  // anything: range first, since converting a double beyond int64 is undefined; found by
+  // fuzz_ply with 3e32).
   std::size_t listCount(const Property& property, const Element& element, std::int64_t item) {
     need(sizeOf(property.count_type), element, item);
     const double count = number(property.count_type, take(sizeOf(property.count_type)));
-    if (!(count >= 0) || count != static_cast<double>(static_cast<std::int64_t>(count))) {
+    if (!(count >= 0 && count < 4294967296.0) || count != std::floor(count)) {
       throw Error(path_ + ": PLY " + element.name + " " + std::to_string(item) + ": list '" +
                   property.name + "' has the count " + std::to_string(count));
     }
