@@ -146,6 +146,14 @@ TEST(PlyReader, BrokenFilesAreNamed) {
     }
     return std::string("no error");
   };
+  auto messageOfFormat = [](const std::string& path) {
+    try {
+      readPlyFormat(path);
+    } catch (const Error& error) {
+      return std::string(error.what());
+    }
+    return std::string("no error");
+  };
   const std::string truncated = temporaryPath("truncated.ply");
   writePly(truncated, "float", false, false, 3);
   EXPECT_NE(message(truncated).find(truncated + ": truncated PLY: the face element ends after 2 "
@@ -156,7 +164,7 @@ TEST(PlyReader, BrokenFilesAreNamed) {
   EXPECT_NE(message(truncated).find("the face element"), std::string::npos);
   // Cut into the vertices, the file is too short for the counts themselves: refused up front.
   writePly(truncated, "float", false, false, 60);
-  EXPECT_NE(message(truncated).find("truncated PLY: its header's counts need at least"),
+  EXPECT_NE(message(truncated).find("the PLY header declares 4 vertex, 3 face, which need at least"),
             std::string::npos)
       << message(truncated);
 
@@ -195,9 +203,24 @@ TEST(PlyReader, BrokenFilesAreNamed) {
          "property float y\nproperty float z\nelement face 2000000000\n"
          "property list uchar int vertex_indices\nend_header\n"
       << std::string(36, '\0');
-  EXPECT_NE(message(lies).find("truncated PLY: its header's counts need at least 2000000036 bytes"),
+  EXPECT_NE(message(lies).find("the PLY header declares 3 vertex, 2000000000 face, which need at "
+                               "least 2000000214 bytes, but the file has 214"),
             std::string::npos)
       << message(lies);
+  EXPECT_NE(messageOfFormat(lies).find("2000000000 face"), std::string::npos);
+  // Counts are whole numbers: a stream read would take "7E7" as 7 and "1e999" as the largest
+  // double, whose conversion was undefined (found by fuzz_ply).
+  for (const std::string count : {"7E77777", "1e999", "-3", "2.5", "99999999999999999999"}) {
+    const std::string odd = temporaryPath("odd_count.ply");
+    std::ofstream(odd, std::ios::binary)
+        << "ply\nformat binary_little_endian 1.0\nelement vertex " << count
+        << "\nproperty float x\nproperty float y\nproperty float z\nend_header\n";
+    EXPECT_NE(messageOfFormat(odd).find("element 'vertex' has the count '" + count +
+                                        "', expected a whole number"),
+              std::string::npos)
+        << messageOfFormat(odd);
+    EXPECT_NE(message(odd).find("expected a whole number"), std::string::npos) << message(odd);
+  }
   const std::string empty_element = temporaryPath("empty_element.ply");
   {
     std::string text =

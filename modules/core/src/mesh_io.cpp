@@ -77,65 +77,6 @@ vtkSmartPointer<vtkPolyData> readWithVtk(const std::string& path) {
   return reader->GetOutput();
 }
 
-// A PLY header's element counts, checked against the file size before any parser allocates
-// for them: a header claiming two billion faces in a few bytes must fail with a message, not
-// exhaust the memory. Each element needs at least one byte per property in binary files, and
-// one character and a separator per property in ascii ones.
-// Returns the lower bound of the memory the mesh takes once read: 12 bytes per vertex (x, y, z as
-// floats) and 48 per face (a pcl::Vertices of three indices and its heap block).
-double checkPlyHeaderAgainstSize(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::string line, format;
-  std::vector<std::pair<std::string, double>> elements;  // name, count
-  std::vector<double> minimum_bytes;                     // per element, per item
-  std::size_t header_bytes = 0;
-  while (std::getline(in, line)) {
-    header_bytes += line.size() + 1;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    std::istringstream words(line);
-    std::string keyword;
-    words >> keyword;
-    if (keyword == "format") words >> format;
-    if (keyword == "element") {
-      std::string name;
-      double count = -1;
-      words >> name >> count;
-      if (!(count >= 0)) throw Error(path + ": PLY header: element '" + name + "' has no count");
-      elements.emplace_back(name, count);
-      minimum_bytes.push_back(0);
-    }
-    if (keyword == "property" && !minimum_bytes.empty()) {
-      std::string type;
-      words >> type;
-      // A list holds at least its count; a scalar at least one byte (binary) or "0 " (ascii).
-      minimum_bytes.back() += format == "ascii" ? 2 : 1;
-      (void)type;
-    }
-    if (keyword == "end_header" || header_bytes > (1u << 20)) break;
-  }
-  if (line != "end_header") return 0;  // not a whole PLY header: the reader reports it
-  in.seekg(0, std::ios::end);
-  const double file_bytes = static_cast<double>(in.tellg());
-  // The last ascii value may end the file without a separator.
-  double needed = static_cast<double>(header_bytes) - (format == "ascii" ? 1 : 0);
-  std::string what;
-  for (std::size_t e = 0; e < elements.size(); ++e) {
-    needed += elements[e].second * minimum_bytes[e];
-    what += (e ? ", " : "") + std::to_string(static_cast<long long>(elements[e].second)) + " " +
-            elements[e].first;
-  }
-  if (needed > file_bytes) {
-    throw Error(path + ": the PLY header declares " + what + ", which need at least " +
-                std::to_string(static_cast<long long>(needed)) + " bytes, but the file has " +
-                std::to_string(static_cast<long long>(file_bytes)) +
-                " (truncated, or the header lies about its counts)");
-  }
-  double memory = 0;
-  for (const auto& [name, count] : elements)
-    memory += count * (name == "vertex" ? 12.0 : name == "face" ? 48.0 : 0.0);
-  return memory;
-}
-
 std::int64_t fileBytes(const std::string& path) {
   struct stat info;
   return ::stat(path.c_str(), &info) == 0 ? static_cast<std::int64_t>(info.st_size) : 0;
@@ -328,11 +269,11 @@ pcl::PolygonMesh loadMesh(const std::string& path) {
   // format has them, else from the file size (text formats spend a few bytes per value).
   const double text_memory = static_cast<double>(fileBytes(path)) / 4.0;
   if (extension == ".ply") {
-    requireMemory(path + ": reading it", std::max(checkPlyHeaderAgainstSize(path), 0.0));
+    const PlyFormat format = readPlyFormat(path);
+    requireMemory(path + ": reading it", format.memory_bytes);
     // Binary x, y, z files (ours, and most scans without colour) through the direct reader:
     // the same mesh, 1.4x faster at 1M faces (grabcut3d_bench --ply-load); anything with
     // more vertex properties (colours, normals) keeps PCL's reader, which carries them over.
-    const PlyFormat format = readPlyFormat(path);
     if (format.binary && format.xyz_only) {
       mesh = readBinaryPly(path);
     } else {

@@ -86,11 +86,16 @@ Header parseHeader(const std::string& path, std::istream& in) {
       words >> header.format;
     } else if (keyword == "element") {
       Element element;
-      long long count = -1;
+      std::string count;
       words >> element.name >> count;
-      if (!words || count < 0)
-        throw Error(path + ": PLY header: element '" + element.name + "' has no count");
-      element.count = count;
+      // Digits only: a stream read takes "7E7" as 7 and "1e999" as the largest double (whose
+      // conversion to an integer is undefined; found by fuzz_ply).
+      const bool digits = !count.empty() && count.size() <= 18 &&
+                          count.find_first_not_of("0123456789") == std::string::npos;
+      if (!digits)
+        throw Error(path + ": PLY header: element '" + element.name + "' has the count '" +
+                    count + "', expected a whole number below 10^18");
+      element.count = std::stoll(count);
       header.elements.push_back(element);
     } else if (keyword == "property") {
       if (header.elements.empty())
@@ -118,6 +123,37 @@ Header parseHeader(const std::string& path, std::istream& in) {
   }
   if (!ended) throw Error(path + ": PLY header has no end_header");
   return header;
+}
+
+// The header's counts against the file size, before anything is sized by them: a header
+// claiming two billion faces in a few bytes must fail with a message, not exhaust the memory.
+// A binary item takes at least its scalars and its lists' counts; an ascii one a character and
+// a separator per property (the last value may end the file without its separator).
+void checkCountsAgainstSize(const std::string& path, const Header& header, double file_bytes) {
+  const bool ascii = header.format == "ascii";
+  double needed = static_cast<double>(header.bytes) - (ascii ? 1 : 0);
+  std::string declared;
+  for (const Element& element : header.elements) {
+    double item_bytes = 0;
+    for (const Property& property : element.properties)
+      item_bytes +=
+          ascii ? 2.0
+                : static_cast<double>(sizeOf(property.is_list ? property.count_type : property.type));
+    needed += item_bytes * static_cast<double>(element.count);
+    declared += (declared.empty() ? "" : ", ") + std::to_string(element.count) + " " + element.name;
+  }
+  if (needed > file_bytes) {
+    throw Error(path + ": the PLY header declares " + declared + ", which need at least " +
+                std::to_string(static_cast<long long>(needed)) + " bytes, but the file has " +
+                std::to_string(static_cast<long long>(file_bytes)) +
+                " (truncated, or the header lies about its counts)");
+  }
+}
+
+double fileSize(std::istream& in) {
+  in.clear();
+  in.seekg(0, std::ios::end);
+  return static_cast<double>(in.tellg());
 }
 
 // Reads the body through a reused buffer of 1 MiB, values in the file's byte order: a buffer of
@@ -243,10 +279,14 @@ PlyFormat readPlyFormat(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path + ": cannot be read");
   const Header header = parseHeader(path, in);
+  checkCountsAgainstSize(path, header, fileSize(in));
   PlyFormat format;
   format.binary = header.format == "binary_little_endian" || header.format == "binary_big_endian";
   for (const Element& element : header.elements) {
+    const double count = static_cast<double>(element.count);
+    if (element.name == "face") format.memory_bytes += 48.0 * count;
     if (element.name != "vertex") continue;
+    format.memory_bytes += 12.0 * count;
     for (const Property& property : element.properties)
       format.vertex_properties.push_back(property.name);
     const auto& p = element.properties;
@@ -266,25 +306,7 @@ pcl::PolygonMesh readBinaryPly(const std::string& path) {
   if (!little && header.format != "binary_big_endian")
     throw Error(path + ": the direct PLY reader needs a binary file, this one is '" +
                 header.format + "'");
-  // The counts against the file size before anything is sized by them: every item takes at
-  // least its scalars and its lists' counts.
-  in.clear();
-  in.seekg(0, std::ios::end);
-  const double body_bytes = static_cast<double>(in.tellg()) - static_cast<double>(header.bytes);
-  double needed = 0;
-  for (const Element& element : header.elements) {
-    double item_bytes = 0;
-    for (const Property& property : element.properties)
-      item_bytes +=
-          static_cast<double>(sizeOf(property.is_list ? property.count_type : property.type));
-    needed += item_bytes * static_cast<double>(element.count);
-  }
-  if (needed > body_bytes) {
-    throw Error(path + ": truncated PLY: its header's counts need at least " +
-                std::to_string(static_cast<long long>(needed)) +
-                " bytes after the header, the file has " +
-                std::to_string(static_cast<long long>(body_bytes)));
-  }
+  checkCountsAgainstSize(path, header, fileSize(in));
   in.clear();
   in.seekg(static_cast<std::streamoff>(header.bytes));
   Cursor cursor(path, in, little != isHostLittleEndian());

@@ -14,9 +14,14 @@ struct PlyFormat {
   /// The vertex element holds exactly x, y, z, all float or all double: readBinaryPly then
   /// gives the very mesh pcl::PLYReader gives.
   bool xyz_only = false;
+  /// A lower bound of the memory the mesh takes once read: 12 bytes per vertex (x, y, z as
+  /// floats) and 48 per face (a pcl::Vertices of three indices and its heap block).
+  double memory_bytes = 0;
 };
 
-/// Parses the header of `path`. Throws Error naming the file for a missing or malformed header.
+/// Parses the header of `path` (ascii or binary) and checks its counts against the file size.
+/// Throws Error naming the file for a missing or malformed header, a count that is not a whole
+/// number, or counts the file is too short to hold (before anything is sized by them).
 PlyFormat readPlyFormat(const std::string& path);
 
 /// Reads a binary PLY mesh (either endianness) directly, without PCL's per-property callbacks:
