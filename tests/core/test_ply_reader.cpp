@@ -164,8 +164,9 @@ TEST(PlyReader, BrokenFilesAreNamed) {
   EXPECT_NE(message(truncated).find("the face element"), std::string::npos);
   // Cut into the vertices, the file is too short for the counts themselves: refused up front.
   writePly(truncated, "float", false, false, 60);
-  EXPECT_NE(message(truncated).find("the PLY header declares 4 vertex, 3 face, which need at least"),
-            std::string::npos)
+  EXPECT_NE(
+      message(truncated).find("the PLY header declares 4 vertex, 3 face, which need at least"),
+      std::string::npos)
       << message(truncated);
 
   const std::string negative = temporaryPath("negative.ply");
@@ -193,6 +194,23 @@ TEST(PlyReader, BrokenFilesAreNamed) {
   }
   EXPECT_NE(message(huge_count).find("list 'vertex_indices' has the count"), std::string::npos)
       << message(huge_count);
+  // A count the type allows but the file cannot hold is refused before the read buffer grows
+  // for it (found by fuzz_ply: 8.7e8 four-byte indices made a 3.5 GB allocation).
+  const std::string long_list = temporaryPath("long_list.ply");
+  {
+    std::string text =
+        "ply\nformat binary_little_endian 1.0\nelement vertex 0\nproperty float x\n"
+        "property float y\nproperty float z\nelement face 1\n"
+        "property list uint int vertex_indices\nend_header\n";
+    const std::uint32_t count = 865309568u;
+    text.append(reinterpret_cast<const char*>(&count), 4);
+    text.append(64, '\0');
+    std::ofstream(long_list, std::ios::binary) << text;
+  }
+  EXPECT_NE(message(long_list).find(long_list + ": truncated PLY: the face element ends after 0 "
+                                                "of its 1 items"),
+            std::string::npos)
+      << message(long_list);
 
   // Counts the file cannot hold are refused before anything is sized by them; an element
   // without properties takes no bytes, whatever its count (found by fuzz_ply: a count of 7e10

@@ -93,8 +93,8 @@ Header parseHeader(const std::string& path, std::istream& in) {
       const bool digits = !count.empty() && count.size() <= 18 &&
                           count.find_first_not_of("0123456789") == std::string::npos;
       if (!digits)
-        throw Error(path + ": PLY header: element '" + element.name + "' has the count '" +
-                    count + "', expected a whole number below 10^18");
+        throw Error(path + ": PLY header: element '" + element.name + "' has the count '" + count +
+                    "', expected a whole number below 10^18");
       element.count = std::stoll(count);
       header.elements.push_back(element);
     } else if (keyword == "property") {
@@ -137,8 +137,9 @@ void checkCountsAgainstSize(const std::string& path, const Header& header, doubl
     double item_bytes = 0;
     for (const Property& property : element.properties)
       item_bytes +=
-          ascii ? 2.0
-                : static_cast<double>(sizeOf(property.is_list ? property.count_type : property.type));
+          ascii
+              ? 2.0
+              : static_cast<double>(sizeOf(property.is_list ? property.count_type : property.type));
     needed += item_bytes * static_cast<double>(element.count);
     declared += (declared.empty() ? "" : ", ") + std::to_string(element.count) + " " + element.name;
   }
@@ -161,11 +162,16 @@ double fileSize(std::istream& in) {
 // being read, for the truncation message.
 class Cursor {
  public:
-  Cursor(const std::string& path, std::istream& in, bool swap)
-      : path_(path), in_(in), buffer_(1 << 20), swap_(swap) {}
+  // `body_bytes`: what the file holds after the header.
+  Cursor(const std::string& path, std::istream& in, bool swap, double body_bytes)
+      : path_(path), in_(in), buffer_(1 << 20), swap_(swap), unread_bytes_(body_bytes) {}
 
   void need(std::size_t bytes, const Element& element, std::int64_t item) {
     if (end_ - begin_ >= bytes) return;
+    // Before the buffer grows for it: a list of a billion items is no reason to allocate its
+    // bytes when the file ends first (found by fuzz_ply: a float count of 8.7e8).
+    if (static_cast<double>(bytes) > static_cast<double>(end_ - begin_) + unread_bytes_)
+      truncated(element, item);
     std::memmove(buffer_.data(), buffer_.data() + begin_, end_ - begin_);
     end_ -= begin_;
     begin_ = 0;
@@ -173,10 +179,8 @@ class Cursor {
     in_.read(reinterpret_cast<char*>(buffer_.data() + end_),
              static_cast<std::streamsize>(buffer_.size() - end_));
     end_ += static_cast<std::size_t>(in_.gcount());
-    if (end_ < bytes) {
-      throw Error(path_ + ": truncated PLY: the " + element.name + " element ends after " +
-                  std::to_string(item) + " of its " + std::to_string(element.count) + " items");
-    }
+    unread_bytes_ -= static_cast<double>(in_.gcount());
+    if (end_ < bytes) truncated(element, item);
   }
   const unsigned char* take(std::size_t bytes) {
     const unsigned char* at = buffer_.data() + begin_;
@@ -263,7 +267,13 @@ class Cursor {
   std::istream& in_;
   std::vector<unsigned char> buffer_;
   std::size_t begin_ = 0, end_ = 0;  // the unread bytes of buffer_
+  [[noreturn]] void truncated(const Element& element, std::int64_t item) const {
+    throw Error(path_ + ": truncated PLY: the " + element.name + " element ends after " +
+                std::to_string(item) + " of its " + std::to_string(element.count) + " items");
+  }
+
   bool swap_;
+  double unread_bytes_;  // of the file, beyond the buffer
 };
 
 bool isHostLittleEndian() {
@@ -306,10 +316,11 @@ pcl::PolygonMesh readBinaryPly(const std::string& path) {
   if (!little && header.format != "binary_big_endian")
     throw Error(path + ": the direct PLY reader needs a binary file, this one is '" +
                 header.format + "'");
-  checkCountsAgainstSize(path, header, fileSize(in));
+  const double file_bytes = fileSize(in);
+  checkCountsAgainstSize(path, header, file_bytes);
   in.clear();
   in.seekg(static_cast<std::streamoff>(header.bytes));
-  Cursor cursor(path, in, little != isHostLittleEndian());
+  Cursor cursor(path, in, little != isHostLittleEndian(), file_bytes - double(header.bytes));
 
   pcl::PolygonMesh mesh;
   bool have_vertices = false, have_faces = false;
