@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <fstream>
 
@@ -194,6 +195,25 @@ TEST(PlyReader, BrokenFilesAreNamed) {
   }
   EXPECT_NE(message(huge_count).find("list 'vertex_indices' has the count"), std::string::npos)
       << message(huge_count);
+  // Float indices that are NaN or beyond uint32 become the largest index, for the mesh checks
+  // to name (found by fuzz_ply: their conversion was undefined).
+  const std::string float_indices = temporaryPath("float_indices.ply");
+  {
+    std::string text =
+        "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
+        "property float y\nproperty float z\nelement face 1\n"
+        "property list uchar float vertex_indices\nend_header\n";
+    text.append(36, '\0');
+    const float indices[3] = {std::nanf(""), -1.0f, 2.0f};
+    text.push_back(3);
+    text.append(reinterpret_cast<const char*>(indices), sizeof indices);
+    std::ofstream(float_indices, std::ios::binary) << text;
+  }
+  const pcl::PolygonMesh odd_indices = readBinaryPly(float_indices);
+  ASSERT_EQ(odd_indices.polygons.size(), 1u);
+  EXPECT_EQ(odd_indices.polygons[0].vertices,
+            (std::vector<std::uint32_t>{0xffffffffu, 0xffffffffu, 2u}));
+
   // A count the type allows but the file cannot hold is refused before the read buffer grows
   // for it (found by fuzz_ply: 8.7e8 four-byte indices made a 3.5 GB allocation).
   const std::string long_list = temporaryPath("long_list.ply");

@@ -236,11 +236,17 @@ class Cursor {
       case PlyType::UInt32:
         return read<std::uint32_t>(at);
       case PlyType::Float32:
-        return static_cast<std::uint32_t>(read<float>(at));
+        return floatIndex(read<float>(at));
       case PlyType::Float64:
-        return static_cast<std::uint32_t>(read<double>(at));
+        return floatIndex(read<double>(at));
     }
     return 0;
+  }
+  // A float index outside [0, 2^32) or NaN has no uint32 (its conversion is undefined; found by
+  // fuzz_ply): it becomes the largest index, which the mesh checks then name as out of range.
+  static std::uint32_t floatIndex(double value) {
+    if (!(value >= 0.0 && value < 4294967296.0)) return 0xffffffffu;
+    return static_cast<std::uint32_t>(value);
   }
   // A list's count, checked to be a whole number in [0, 2^32) (a float count type may hold
   // anything: range first, since converting a double beyond int64 is undefined; found by
