@@ -211,8 +211,11 @@ TEST(PlyReader, BrokenFilesAreNamed) {
   }
   const pcl::PolygonMesh odd_indices = readBinaryPly(float_indices);
   ASSERT_EQ(odd_indices.polygons.size(), 1u);
-  EXPECT_EQ(odd_indices.polygons[0].vertices,
-            (std::vector<std::uint32_t>{0xffffffffu, 0xffffffffu, 2u}));
+  const auto& odd = odd_indices.polygons[0].vertices;
+  ASSERT_EQ(odd.size(), 3u);
+  EXPECT_EQ(static_cast<std::uint32_t>(odd[0]), 0xffffffffu);
+  EXPECT_EQ(static_cast<std::uint32_t>(odd[1]), 0xffffffffu);
+  EXPECT_EQ(static_cast<std::uint32_t>(odd[2]), 2u);
 
   // A count the type allows but the file cannot hold is refused before the read buffer grows
   // for it (found by fuzz_ply: 8.7e8 four-byte indices made a 3.5 GB allocation).
