@@ -72,6 +72,12 @@ std::vector<NamedMethod> protocolMethods(const std::string& suite, const Learned
     without_hole_bridge.hole_bridge_links = 0.0;
     methods.push_back({"grabcut3d_without_visibility", grabcut3dMethod(without_visibility)});
     methods.push_back({"grabcut3d_without_hole_bridge", grabcut3dMethod(without_hole_bridge)});
+    Parameters without_normal_filter;
+    without_normal_filter.normal_filter_iterations = 0;
+    Parameters without_box_edge;
+    without_box_edge.box_edge_max_distance = 0.0;
+    methods.push_back({"grabcut3d_without_normal_filter", grabcut3dMethod(without_normal_filter)});
+    methods.push_back({"grabcut3d_without_box_edge", grabcut3dMethod(without_box_edge)});
   }
   if (suite == "osd") {  // the suite with colour
     Parameters colour;   // the colour term at the weight the OSD learn frames chose
@@ -213,7 +219,6 @@ int main(int argc, char** argv) try {
   int clicks = 0;
   Parameters click_parameters;
   Learned learned;
-  std::vector<double> ours(7, NAN);
   po::options_description options(
       "usage: grabcut3d_eval --suite synthetic|osd|psb --data DIR --out OUTDIR [--methods LIST] "
       "[--jitter] [--sweep] [--tune-peers] [--clicks [N]]\n\n"
@@ -230,7 +235,8 @@ int main(int argc, char** argv) try {
       "jitter", po::bool_switch(&jitter), "also the fixed set of box jitters")(
       "ablation", po::bool_switch(&ablation),
       "also ours with each idea beyond the paper off in turn (grabcut3d_without_visibility, "
-      "grabcut3d_without_hole_bridge; grabcut3d_paper is ours without the component filter)")(
+      "grabcut3d_without_hole_bridge, grabcut3d_without_normal_filter, "
+      "grabcut3d_without_box_edge; grabcut3d_paper is ours without the component filter)")(
       "images", po::value(&images),
       "osd: write each case's frame with the prediction marked to this folder (created)")(
       "sweep", po::bool_switch(&do_sweep), "also ours' (gamma, sigma_u, sigma_v) grid, learn part")(
@@ -249,13 +255,24 @@ int main(int argc, char** argv) try {
       po::value(&click_parameters.click_background_reach)
           ->default_value(click_parameters.click_background_reach),
       "with --clicks: the reach of a background click's evidence (0: constraints only)")(
-      "gamma", po::value(&ours[0]), "grabcut3d_given: gamma (default the library's)")(
-      "sigma-u", po::value(&ours[1]), "grabcut3d_given: sigma_u")("sigma-v", po::value(&ours[2]),
-                                                                  "grabcut3d_given: sigma_v")(
-      "hole-bridge", po::value(&ours[3]), "grabcut3d_given: hole_bridge_links")(
-      "max-iterations", po::value(&ours[4]), "grabcut3d_given: max_iterations")(
-      "hidden-weight", po::value(&ours[5]), "grabcut3d_given: hidden_part_weight")(
-      "colour-weight", po::value(&ours[6]), "grabcut3d_given: colour_weight (0 = off)")(
+      "gamma", po::value(&learned.ours.gamma), "grabcut3d_given: gamma (default the library's)")(
+      "sigma-u", po::value(&learned.ours.sigma_u), "grabcut3d_given: sigma_u")(
+      "sigma-v", po::value(&learned.ours.sigma_v), "grabcut3d_given: sigma_v")(
+      "hole-bridge", po::value(&learned.ours.hole_bridge_links),
+      "grabcut3d_given: hole_bridge_links")(
+      "max-iterations", po::value(&learned.ours.max_iterations), "grabcut3d_given: max_iterations")(
+      "hidden-weight", po::value(&learned.ours.hidden_part_weight),
+      "grabcut3d_given: hidden_part_weight")("colour-weight",
+                                             po::value(&learned.ours.colour_weight),
+                                             "grabcut3d_given: colour_weight (0 = off)")(
+      "normal-filter", po::value(&learned.ours.normal_filter_iterations),
+      "grabcut3d_given: normal_filter_iterations (0 = off)")(
+      "normal-filter-sigma", po::value(&learned.ours.normal_filter_sigma),
+      "grabcut3d_given: normal_filter_sigma")("box-edge",
+                                              po::value(&learned.ours.box_edge_max_distance),
+                                              "grabcut3d_given: box_edge_max_distance (0 = off)")(
+      "box-edge-span", po::value(&learned.ours.box_edge_min_span),
+      "grabcut3d_given: box_edge_min_span")(
       "mincut-radius",
       po::value(&learned.mincut.radius_factor)->default_value(learned.mincut.radius_factor),
       "pcl_mincut radius factor")(
@@ -279,21 +296,10 @@ int main(int argc, char** argv) try {
   if (suite != "synthetic" && suite != "osd" && suite != "psb")
     throw Error("--suite must be synthetic, osd or psb (got '" + suite + "')");
   if (data.empty() || out.empty()) throw Error("--data and --out are required");
-  double* const given[] = {&learned.ours.gamma, &learned.ours.sigma_u, &learned.ours.sigma_v,
-                           &learned.ours.hole_bridge_links};
-  for (std::size_t k = 0; k < ours.size(); ++k) {
-    if (std::isnan(ours[k])) continue;
-    learned.ours_given = true;
-    if (k < 4) {
-      *given[k] = ours[k];
-    } else if (k == 5) {
-      learned.ours.hidden_part_weight = ours[k];
-    } else if (k == 6) {
-      learned.ours.colour_weight = ours[k];
-    } else {
-      learned.ours.max_iterations = static_cast<int>(ours[k]);
-    }
-  }
+  for (const char* option :
+       {"gamma", "sigma-u", "sigma-v", "hole-bridge", "max-iterations", "hidden-weight",
+        "colour-weight", "normal-filter", "normal-filter-sigma", "box-edge", "box-edge-span"})
+    learned.ours_given = learned.ours_given || values.count(option) > 0;
   validateParameters(learned.ours);
   validateParameters(click_parameters);
   if (values.count("clicks") && (clicks < 1 || clicks > 50))

@@ -2,6 +2,7 @@
 # PCL and VTK enter through the mesh conversion, the readers and the PCL-style class.
 grabcut3d_add_module(core
   SOURCES
+    src/box_edge_prior.cpp
     src/box_prompt.cpp
     src/click_prompt.cpp
     src/box_region.cpp
@@ -19,6 +20,7 @@ grabcut3d_add_module(core
     src/mesh_graph.cpp
     src/mesh_io.cpp
     src/mesh_view.cpp
+    src/normal_filter.cpp
     src/parameters.cpp
     src/ply_reader.cpp
     src/prompt_io.cpp

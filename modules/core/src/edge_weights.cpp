@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "grabcut3d/error.h"
+#include "grabcut3d/normal_filter.h"
 
 namespace grabcut3d {
 
@@ -23,6 +24,26 @@ double angularDistance(const Eigen::Vector3d& normal_i, const Eigen::Vector3d& p
   return mu * (1.0 - cosine);
 }
 
+namespace {
+
+// A rough surface: more than a quarter of the region's links bend by more than `sigma` (normals
+// that far apart). A depth camera's mesh is (about 40% of an OSD frame's links: the depth
+// quantisation makes terraces with steps between them); a clean mesh is not, since its creases
+// are a small share of its links, and filtering would only round them off.
+bool isRough(const SurfaceGraph& graph, const std::vector<std::uint8_t>& region, double sigma) {
+  std::int64_t links = 0, bent = 0;
+  for (std::int32_t i = 0; i < graph.numNodes(); ++i) {
+    if (!region.empty() && !region[i]) continue;
+    for (std::int64_t k = graph.offsets[i]; k < graph.offsets[i + 1]; ++k) {
+      ++links;
+      bent += (graph.normals[i] - graph.normals[graph.neighbors[k]]).squaredNorm() > sigma * sigma;
+    }
+  }
+  return 4 * bent > links;
+}
+
+}  // namespace
+
 EdgeWeights computeEdgeWeights(const SurfaceGraph& graph, const Parameters& parameters,
                                const std::vector<std::uint8_t>& region) {
   const std::int32_t n = graph.numNodes();
@@ -35,11 +56,26 @@ EdgeWeights computeEdgeWeights(const SurfaceGraph& graph, const Parameters& para
   weights.distance.resize(graph.neighbors.size());
   std::vector<double>& angular = weights.distance;
   double geodesic_sum = 0.0, angular_sum = 0.0;
+  // Filtered normals where asked for: a depth camera's noise would otherwise make every link
+  // look like a small crease and hide the shallow real ones (normal_filter.h).
+  // The filter reaches about sqrt(passes) links; held to an eighth of the region's extent
+  // (about sqrt(|region|) links), so that a coarse input, whose objects span a few links, is
+  // not flattened: passes <= |region| / 64.
+  const std::int64_t region_nodes =
+      region.empty()
+          ? n
+          : std::count_if(region.begin(), region.end(), [](std::uint8_t r) { return r != 0; });
+  const int passes = static_cast<int>(
+      std::min<std::int64_t>(parameters.normal_filter_iterations, region_nodes / 64));
+  std::vector<Eigen::Vector3d> filtered;
+  if (passes > 0 && isRough(graph, region, parameters.normal_filter_sigma))
+    filtered = filteredNormals(graph, passes, parameters.normal_filter_sigma, region);
+  const std::vector<Eigen::Vector3d>& normals = filtered.empty() ? graph.normals : filtered;
   for (std::int32_t i = 0; i < n; ++i) {
     for (std::int64_t k = graph.offsets[i]; k < graph.offsets[i + 1]; ++k) {
       const std::int32_t j = graph.neighbors[k];
-      angular[k] = angularDistance(graph.normals[i], graph.positions[i], graph.normals[j],
-                                   graph.positions[j], parameters);
+      angular[k] = angularDistance(normals[i], graph.positions[i], normals[j], graph.positions[j],
+                                   parameters);
       // Each undirected link once: from its smaller end.
       if (i < j && (region.empty() || region[i] || region[j])) {
         geodesic_sum += graph.geodesic[k];

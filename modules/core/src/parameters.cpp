@@ -38,6 +38,15 @@ void validateParameters(const Parameters& p) {
           "a value > 0 (infinity for plain geodesic discs)");
   require(std::isfinite(p.click_background_reach) && p.click_background_reach >= 0.0,
           "click_background_reach", p.click_background_reach, "a finite value >= 0");
+  require(std::isfinite(p.box_edge_max_distance) && p.box_edge_max_distance >= 0.0,
+          "box_edge_max_distance", p.box_edge_max_distance,
+          "a finite value >= 0 (0 turns the box-edge prior off)");
+  require(p.box_edge_min_span >= 0.0 && p.box_edge_min_span <= 1.0, "box_edge_min_span",
+          p.box_edge_min_span, "a value in [0, 1]");
+  require(p.normal_filter_iterations >= 0 && p.normal_filter_iterations <= 100,
+          "normal_filter_iterations", p.normal_filter_iterations, "an integer in [0, 100]");
+  require(std::isfinite(p.normal_filter_sigma) && p.normal_filter_sigma > 0.0,
+          "normal_filter_sigma", p.normal_filter_sigma, "a finite value > 0");
   require(p.max_iterations >= 1 && p.max_iterations <= 1000, "max_iterations", p.max_iterations,
           "an integer in [1, 1000]");
 }

@@ -6,6 +6,7 @@
 #include <limits>
 #include <queue>
 
+#include "grabcut3d/box_edge_prior.h"
 #include "grabcut3d/click_prompt.h"
 #include "grabcut3d/component_filter.h"
 #include "grabcut3d/error.h"
@@ -287,6 +288,11 @@ SegmentationResult GrabCutSolver::segment(const std::vector<std::uint8_t>& initi
     network.solve();
     std::vector<std::uint8_t> labels = network.labels();
     flow_seconds += watch.lap();
+    if (parameters_.box_edge_max_distance > 0.0 && !boxes.empty()) {
+      labels = dropSurfaceCrossingTheBox(graph, result.weights, initial_foreground, labels, boxes,
+                                         parameters_.box_edge_max_distance,
+                                         parameters_.box_edge_min_span, object_clicks);
+    }
     if (parameters_.keep_largest_component) {
       part_weight = data.background_cost;
       for (std::int32_t i = 0; colour.active() && i < graph.numNodes(); ++i)

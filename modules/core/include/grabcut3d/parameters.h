@@ -15,6 +15,14 @@ struct Parameters {
   /// d_theta = mu * (1 - cos theta): mu on convex and on concave edges (minima rule).
   double mu_convex = 0.1;
   double mu_concave = 1.0;
+  /// Bilateral filtering of the node normals before d_theta (normal_filter.h): passes over the
+  /// links, and the normal difference |n_i - n_j| across which normals are no longer averaged.
+  /// 0 passes: the raw face normals, as in the paper. 64 passes at 0.35 were fixed on the OSD
+  /// learn frames (mean IoU 0.699 -> 0.838; the generated scenes unchanged): a depth camera's
+  /// noise makes every link of a flat table look like a small crease and hides the shallow
+  /// crease around a low object (docs/parameters.md).
+  int normal_filter_iterations = 64;
+  double normal_filter_sigma = 0.35;
   /// Smoothness V = exp(-D / sigma_v). D has a mean near 1 by construction: sigma_v = 1 keeps a
   /// typical link strong (gamma * e^-1 ~ 55, far above one face's data cost) and lets the cut
   /// through where D is several times the mean: creases. Larger values fail on noisy meshes,
@@ -45,6 +53,17 @@ struct Parameters {
   /// behind it. 1 weighs all alike; 0.25 was fixed on the synthetic learn scenes' jittered
   /// boxes (docs/parameters.md).
   double hidden_part_weight = 0.25;
+  /// The box-edge prior (box_edge_prior.h): after each cut, object surface that goes on without
+  /// a crease past the box's frustum (a neighbour or the support the box edge cuts through) is
+  /// dropped, flooding from the frustum's boundary through links of distance D at most this (D
+  /// has a mean near 1 over F's links; a crease stands several means above it). 0 turns it off.
+  /// 1.5 was fixed on the OSD learn frames with the normal filter on (0.838 -> 0.967; flat
+  /// from 1 to 2, lost from 2.5 on: the flood crosses real creases; docs/parameters.md).
+  double box_edge_max_distance = 1.5;
+  /// The box-edge prior is refused where what remains spans less than this fraction of a box's
+  /// rectangle along u or v (boxSpan): the user's box is drawn around the target, so a removal
+  /// that leaves less ate the target itself (as a tight box does, which cuts its surface).
+  double box_edge_min_span = 0.6;
   /// Weight of the colour term (colour_term.h), 0 = off: where the graph has per-node colours
   /// (SurfaceGraph::colours), Gaussian mixtures of the object's and the rest's colours are
   /// re-fitted at each refinement and add colour_weight times a cost in [0, 1] to the data
