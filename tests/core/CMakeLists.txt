@@ -1,5 +1,6 @@
 grabcut3d_add_test(test_core
   SOURCES
+    test_box_edge_prior.cpp
     test_box_prompt.cpp
     test_box_region.cpp
     test_colour_model.cpp
@@ -15,6 +16,7 @@ grabcut3d_add_test(test_core
     test_max_flow.cpp
     test_memory_budget.cpp
     test_mesh_graph.cpp
+    test_normal_filter.cpp
     test_ply_reader.cpp
     test_segmentation.cpp
   LIBS grabcut3d::core grabcut3d::synthetic grabcut3d::evaluation ${VTK_LIBRARIES})

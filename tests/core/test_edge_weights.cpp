@@ -7,6 +7,7 @@
 
 #include "grabcut3d/edge_weights.h"
 #include "grabcut3d/mesh_graph.h"
+#include "grabcut3d/normal_filter.h"
 #include "test_meshes.h"
 
 namespace grabcut3d {
@@ -55,6 +56,7 @@ TEST(EdgeWeights, DistanceCombinesTheNormalisedTerms) {
   }
   const SurfaceGraph graph = buildFaceGraph(mesh);
   Parameters parameters;
+  parameters.normal_filter_iterations = 0;  // the formula on the raw normals
   const EdgeWeights weights = computeEdgeWeights(graph, parameters, {});
   ASSERT_EQ(weights.distance.size(), graph.neighbors.size());
   double geodesic_sum = 0, angular_sum = 0;
@@ -98,6 +100,42 @@ TEST(EdgeWeights, NormalisersComeFromTheRegion) {
   // Flat: the angular mean is zero, so the angular term is dropped, not divided by zero.
   EXPECT_EQ(weights.mean_angular, 0.0);
   for (double d : weights.distance) EXPECT_TRUE(std::isfinite(d));
+}
+
+}  // namespace
+}  // namespace grabcut3d
+
+namespace grabcut3d {
+namespace {
+
+// Rough surfaces get filtered normals (normal_filter.h), clean ones keep theirs: on a clean
+// folded sheet the defaults give the raw normals' weights exactly, on a noisy grid a smaller
+// mean d_theta; and a region too small for the passes gets fewer (|region| / 64).
+TEST(EdgeWeights, NormalsAreFilteredOnRoughSurfacesOnly) {
+  Parameters raw;
+  raw.normal_filter_iterations = 0;
+  const Parameters defaults;
+  ASSERT_GT(defaults.normal_filter_iterations, 0);
+
+  MeshArrays folded = testing::grid(40, 40);
+  for (Eigen::Vector3f& p : folded.points)
+    if (p.x() > 20) p.z() = p.x() - 20;
+  const SurfaceGraph clean = buildFaceGraph(folded);
+  EXPECT_EQ(computeEdgeWeights(clean, defaults, {}).distance,
+            computeEdgeWeights(clean, raw, {}).distance);
+
+  MeshArrays noisy = testing::grid(40, 40);
+  for (Eigen::Vector3f& p : noisy.points)
+    p.z() = 0.3f * std::sin(12.9898f * p.x() + 78.233f * p.y());
+  const SurfaceGraph rough = buildFaceGraph(noisy);
+  const EdgeWeights filtered = computeEdgeWeights(rough, defaults, {});
+  const EdgeWeights unfiltered = computeEdgeWeights(rough, raw, {});
+  EXPECT_LT(filtered.mean_angular, 0.5 * unfiltered.mean_angular);
+  // 63 nodes: no pass at all.
+  std::vector<std::uint8_t> small(rough.numNodes(), 0);
+  for (int i = 0; i < 63; ++i) small[i] = 1;
+  EXPECT_EQ(computeEdgeWeights(rough, defaults, small).distance,
+            computeEdgeWeights(rough, raw, small).distance);
 }
 
 }  // namespace

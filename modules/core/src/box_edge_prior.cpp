@@ -28,17 +28,20 @@ std::vector<std::uint8_t> surfaceCrossingTheBox(const SurfaceGraph& graph,
                 std::to_string(n) + " nodes and " + std::to_string(graph.neighbors.size()) +
                 " links");
   }
-  // The flood runs through the whole box, background-labelled nodes too: the cut leaves a band
-  // of a neighbour next to the frustum's side as background (its data term is small there), so
-  // the neighbour's object part lies behind that band.
+  // The band: the cut leaves the strip of a neighbour next to the frustum's side as background
+  // (its data term is small there), so the flood enters the box through the background-labelled
+  // nodes that go on smoothly from the hard background, and reaches the neighbour's object part
+  // behind them. Not through object nodes: a flood across the object would come out on its far
+  // side and enter it again from there.
   auto smooth = [&](std::int64_t k) { return weights.distance[k] <= max_distance; };
-  std::vector<std::uint8_t> flooded(n, 0);
+  std::vector<std::uint8_t> band(n, 0);
   std::vector<std::int32_t> queue;
+  auto outside = [&](std::int32_t j) { return !initial_foreground[j] || band[j]; };
   for (std::int32_t i = 0; i < n; ++i) {
-    if (!initial_foreground[i]) continue;
+    if (!initial_foreground[i] || labels[i]) continue;
     for (std::int64_t k = graph.offsets[i]; k < graph.offsets[i + 1]; ++k) {
       if (!initial_foreground[graph.neighbors[k]] && smooth(k)) {
-        flooded[i] = 1;
+        band[i] = 1;
         queue.push_back(i);
         break;
       }
@@ -48,25 +51,24 @@ std::vector<std::uint8_t> surfaceCrossingTheBox(const SurfaceGraph& graph,
     const std::int32_t i = queue[head];
     for (std::int64_t k = graph.offsets[i]; k < graph.offsets[i + 1]; ++k) {
       const std::int32_t j = graph.neighbors[k];
-      if (initial_foreground[j] && !flooded[j] && smooth(k)) flooded[j] = 1, queue.push_back(j);
+      if (initial_foreground[j] && !labels[j] && !band[j] && smooth(k))
+        band[j] = 1, queue.push_back(j);
     }
   }
-  // The flooded object nodes, region by region, with their entries: the nodes the flood reached
-  // from outside the object (from the hard background or the band). A surface the box edge cuts
-  // is entered along a line, so its entries number about the square root of its nodes (a
-  // square patch entered on one side); a region entered through a few stray links (a crease of
-  // the target that noise or the mesher rounded off at one place) is not such a surface.
+  // The object regions entered from there, each with its entries: the object nodes with a
+  // smooth link to the hard background or the band. A surface the box edge cuts is entered
+  // along a line, so its entries number about the square root of its nodes (a square patch
+  // entered on one side); a region entered through a few stray links (a crease of the target
+  // that noise or the mesher rounded off at one place) is not such a surface.
   auto entered = [&](std::int32_t i) {
-    for (std::int64_t k = graph.offsets[i]; k < graph.offsets[i + 1]; ++k) {
-      const std::int32_t j = graph.neighbors[k];
-      if (smooth(k) && (!initial_foreground[j] || (flooded[j] && !labels[j]))) return true;
-    }
+    for (std::int64_t k = graph.offsets[i]; k < graph.offsets[i + 1]; ++k)
+      if (smooth(k) && outside(graph.neighbors[k])) return true;
     return false;
   };
   std::vector<std::uint8_t> seen(n, 0), crossing(n, 0);
   std::vector<std::int32_t> region;
   for (std::int32_t start = 0; start < n; ++start) {
-    if (!labels[start] || !flooded[start] || seen[start]) continue;
+    if (!labels[start] || seen[start] || !entered(start)) continue;
     region.assign(1, start);
     seen[start] = 1;
     std::int64_t entries = 0;
@@ -75,7 +77,7 @@ std::vector<std::uint8_t> surfaceCrossingTheBox(const SurfaceGraph& graph,
       entries += entered(i);
       for (std::int64_t k = graph.offsets[i]; k < graph.offsets[i + 1]; ++k) {
         const std::int32_t j = graph.neighbors[k];
-        if (labels[j] && flooded[j] && !seen[j] && smooth(k)) seen[j] = 1, region.push_back(j);
+        if (labels[j] && !seen[j] && smooth(k)) seen[j] = 1, region.push_back(j);
       }
     }
     if (static_cast<double>(entries) >=
