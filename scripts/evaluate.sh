@@ -38,11 +38,23 @@ for w in 0 0.25 0.5 1 2 4 8; do
   done
 done
 # 4. the ablation: ours with each idea beyond the paper off in turn (docs/evaluation.md, "Ablation")
+#    (with LCCP at its learn-part parameters beside them)
 ours=grabcut3d,grabcut3d_paper,grabcut3d_one_iteration,grabcut3d_without_visibility,grabcut3d_without_hole_bridge
-"$E" --suite osd --data $D/osd --out out/osd_ablation --ablation --jitter --methods $ours,grabcut3d_colour
-"$E" --suite synthetic --data data/synthetic --out out/synthetic_ablation --ablation --jitter --methods $ours
+ours=$ours,grabcut3d_without_normal_filter,grabcut3d_without_box_edge,pcl_lccp
+"$E" --suite osd --data $D/osd --out out/osd_ablation --ablation --jitter --methods $ours,grabcut3d_colour \
+  --lccp-margin 0.1
+"$E" --suite synthetic --data data/synthetic --out out/synthetic_ablation --ablation --jitter --methods $ours \
+  --lccp-margin 0.1 --lccp-concavity 5
 "$E" --suite psb --data $D/psb --out out/psb_ablation --ablation --methods $ours
-# 5. corrective clicks: the simulated user (5 clicks) with the defaults, then the ablation
+# 5. the box-edge prior's flood threshold and the normal filter's passes on the OSD learn frames
+for t in 1 1.5 2 2.5 3; do
+  "$E" --suite osd --data data/osd_learn --out out/osd_box_edge_$t --methods grabcut3d_given --box-edge $t
+done
+for n in 0 8 16 32 64; do
+  "$E" --suite osd --data data/osd_learn --out out/osd_normal_filter_$n --methods grabcut3d_given \
+    --normal-filter $n --box-edge 0
+done
+# 6. corrective clicks: the simulated user (5 clicks) with the defaults, then the ablation
 "$E" --suite osd --data $D/osd --out out/osd_clicks --methods none --clicks 5
 "$E" --suite synthetic --data data/synthetic --out out/synthetic_clicks --methods none --clicks 5
 for r in 0 3; do

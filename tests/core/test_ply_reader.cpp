@@ -262,6 +262,24 @@ TEST(PlyReader, BrokenFilesAreNamed) {
         << messageOfFormat(odd);
     EXPECT_NE(message(odd).find("expected a whole number"), std::string::npos) << message(odd);
   }
+  const std::string no_count = temporaryPath("no_count.ply");
+  std::ofstream(no_count, std::ios::binary)
+      << "ply\nformat binary_little_endian 1.0\nelement vertex\nend_header\n";
+  EXPECT_NE(messageOfFormat(no_count).find("element 'vertex' has no count"), std::string::npos)
+      << messageOfFormat(no_count);
+  const std::string endless = temporaryPath("endless_header.ply");
+  std::ofstream(endless, std::ios::binary) << "ply\nformat binary_little_endian 1.0\n"
+                                           << std::string(1 << 20, 'c') << "\nend_header\n";
+  EXPECT_NE(messageOfFormat(endless).find("PLY header longer than 1 MiB"), std::string::npos)
+      << messageOfFormat(endless).substr(0, 200);
+  // A byte count beyond long long is printed, not converted (that conversion was undefined).
+  const std::string vast = temporaryPath("vast.ply");
+  std::ofstream(vast, std::ios::binary)
+      << "ply\nformat binary_little_endian 1.0\nelement vertex 999999999999999999\n"
+         "property double x\nproperty double y\nproperty double z\nend_header\n";
+  EXPECT_NE(messageOfFormat(vast).find("which need at least 24000000000000000000 bytes"),
+            std::string::npos)
+      << messageOfFormat(vast);
   const std::string empty_element = temporaryPath("empty_element.ply");
   {
     std::string text =

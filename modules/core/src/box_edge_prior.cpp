@@ -120,15 +120,15 @@ std::vector<std::uint8_t> dropSurfaceCrossingTheBox(
     const std::vector<std::uint8_t>& initial_foreground, const std::vector<std::uint8_t>& labels,
     const std::vector<BoxPrompt>& boxes, double max_distance, double min_span,
     const std::vector<std::int32_t>& always_keep) {
+  for (std::int32_t i : always_keep)
+    if (i < 0 || i >= graph.numNodes())
+      throw Error("box edge prior: node " + std::to_string(i) + " to keep");
   const std::vector<std::uint8_t> crossing =
       surfaceCrossingTheBox(graph, weights, initial_foreground, labels, max_distance, kSeedRatio);
   if (std::none_of(crossing.begin(), crossing.end(), [](std::uint8_t c) { return c != 0; }))
     return labels;
-  for (std::int32_t i : always_keep) {
-    if (i < 0 || i >= graph.numNodes())
-      throw Error("box edge prior: node " + std::to_string(i) + " to keep");
+  for (std::int32_t i : always_keep)
     if (crossing[i]) return labels;
-  }
   std::vector<std::uint8_t> rest(labels);
   for (std::size_t i = 0; i < rest.size(); ++i)
     if (crossing[i]) rest[i] = 0;

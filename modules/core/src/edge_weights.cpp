@@ -34,9 +34,12 @@ bool isRough(const SurfaceGraph& graph, const std::vector<std::uint8_t>& region,
   std::int64_t links = 0, bent = 0;
   for (std::int32_t i = 0; i < graph.numNodes(); ++i) {
     if (!region.empty() && !region[i]) continue;
+    const Eigen::Vector3d& own = graph.normals[i];
     for (std::int64_t k = graph.offsets[i]; k < graph.offsets[i + 1]; ++k) {
+      const Eigen::Vector3d& other = graph.normals[graph.neighbors[k]];
+      if (own.isZero() || other.isZero()) continue;  // a degenerate face bends nothing
       ++links;
-      bent += (graph.normals[i] - graph.normals[graph.neighbors[k]]).squaredNorm() > sigma * sigma;
+      bent += (own - other).squaredNorm() > sigma * sigma;
     }
   }
   return 4 * bent > links;

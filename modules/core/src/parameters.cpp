@@ -41,8 +41,8 @@ void validateParameters(const Parameters& p) {
   require(std::isfinite(p.box_edge_max_distance) && p.box_edge_max_distance >= 0.0,
           "box_edge_max_distance", p.box_edge_max_distance,
           "a finite value >= 0 (0 turns the box-edge prior off)");
-  require(p.box_edge_min_span >= 0.0 && p.box_edge_min_span <= 1.0, "box_edge_min_span",
-          p.box_edge_min_span, "a value in [0, 1]");
+  require(p.box_edge_min_span > 0.0 && p.box_edge_min_span <= 1.0, "box_edge_min_span",
+          p.box_edge_min_span, "a value in (0, 1] (0 would let the prior drop everything)");
   require(p.normal_filter_iterations >= 0 && p.normal_filter_iterations <= 100,
           "normal_filter_iterations", p.normal_filter_iterations, "an integer in [0, 100]");
   require(std::isfinite(p.normal_filter_sigma) && p.normal_filter_sigma > 0.0,

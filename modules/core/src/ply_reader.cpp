@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <iomanip>
 #include <sstream>
 
 #include "grabcut3d/error.h"
@@ -77,7 +78,8 @@ Header parseHeader(const std::string& path, std::istream& in) {
   bool ended = false;
   while (!ended && std::getline(in, line)) {
     header.bytes += line.size() + 1;
-    if (header.bytes > (1u << 20)) break;
+    if (header.bytes > (1u << 20))
+      throw Error(path + ": PLY header longer than 1 MiB without an end_header line");
     if (!line.empty() && line.back() == '\r') line.pop_back();
     std::istringstream words(line);
     std::string keyword;
@@ -92,6 +94,8 @@ Header parseHeader(const std::string& path, std::istream& in) {
       // conversion to an integer is undefined; found by fuzz_ply).
       const bool digits = !count.empty() && count.size() <= 18 &&
                           count.find_first_not_of("0123456789") == std::string::npos;
+      if (count.empty())
+        throw Error(path + ": PLY header: element '" + element.name + "' has no count");
       if (!digits)
         throw Error(path + ": PLY header: element '" + element.name + "' has the count '" + count +
                     "', expected a whole number below 10^18");
@@ -144,10 +148,13 @@ void checkCountsAgainstSize(const std::string& path, const Header& header, doubl
     declared += (declared.empty() ? "" : ", ") + std::to_string(element.count) + " " + element.name;
   }
   if (needed > file_bytes) {
-    throw Error(path + ": the PLY header declares " + declared + ", which need at least " +
-                std::to_string(static_cast<long long>(needed)) + " bytes, but the file has " +
-                std::to_string(static_cast<long long>(file_bytes)) +
-                " (truncated, or the header lies about its counts)");
+    // Printed from the double: a byte count beyond long long (a header of many properties with
+    // counts near 10^18) would make its conversion undefined.
+    std::ostringstream text;
+    text << std::fixed << std::setprecision(0) << path << ": the PLY header declares " << declared
+         << ", which need at least " << needed << " bytes, but the file has " << file_bytes
+         << " (truncated, or the header lies about its counts)";
+    throw Error(text.str());
   }
 }
 

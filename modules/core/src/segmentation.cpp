@@ -225,6 +225,7 @@ SegmentationResult GrabCutSolver::segment(const std::vector<std::uint8_t>& initi
     throw Error("segment: the initial foreground has " + std::to_string(initial_foreground.size()) +
                 " entries for " + std::to_string(graph.numNodes()) + " nodes");
   }
+  for (std::size_t b = 0; b < boxes.size(); ++b) validateBoxPrompt(boxes[b], b);
   SegmentationResult result;
   result.initial_foreground = countSet(initial_foreground);
   Stopwatch watch;
@@ -254,6 +255,11 @@ SegmentationResult GrabCutSolver::segment(const std::vector<std::uint8_t>& initi
       if (constraints[seed.node] == 1) object_clicks.push_back(seed.node);
     result.timings.emplace_back("clicks", watch.lap());
   }
+  // The box-edge prior's "inside": the box and the object clicks' discs (a disc that pokes out
+  // of the frustum is the user's object, not a surface the box cuts).
+  std::vector<std::uint8_t> box_and_object_discs = initial_foreground;
+  for (std::size_t i = 0; i < constraints.size(); ++i)
+    if (constraints[i] == 1) box_and_object_discs[i] = 1;
   FlowNetwork network(graph, result.weights, foreground, parameters_);
   result.timings.emplace_back("graph_build", watch.lap());
 
@@ -289,7 +295,7 @@ SegmentationResult GrabCutSolver::segment(const std::vector<std::uint8_t>& initi
     std::vector<std::uint8_t> labels = network.labels();
     flow_seconds += watch.lap();
     if (parameters_.box_edge_max_distance > 0.0 && !boxes.empty()) {
-      labels = dropSurfaceCrossingTheBox(graph, result.weights, initial_foreground, labels, boxes,
+      labels = dropSurfaceCrossingTheBox(graph, result.weights, box_and_object_discs, labels, boxes,
                                          parameters_.box_edge_max_distance,
                                          parameters_.box_edge_min_span, object_clicks);
     }

@@ -17,11 +17,13 @@ namespace grabcut3d {
 /// (ICCV 2009); LCCP's box rule (drop segments that reach the box's margin) is its segment
 /// version. Not in Meyer and Do's paper; Parameters::box_edge_max_distance = 0 turns it off.
 
-/// The object nodes that continue a surface the box cuts: flooded from the object nodes
-/// (`labels` 1) with a link of distance D <= `max_distance` to a node outside
-/// `initial_foreground` (the hard background beyond the frustum), through links of
-/// D <= `max_distance` between object nodes. `weights.distance` holds D per link
-/// (edge_weights.h); D above `max_distance` is a crease the flood does not cross. `labels` and
+/// The object nodes that continue a surface the box cuts. A flood starts at the nodes outside
+/// `initial_foreground` (the hard background beyond the frustum) and runs through the
+/// background-labelled nodes of the box (`labels` 0: the band the cut leaves along the
+/// frustum's sides) over links of distance D <= `max_distance`; the object nodes (`labels` 1)
+/// it reaches over such a link are the entries, and the object regions they open (connected
+/// over such links) are the candidates. `weights.distance` holds D per link (edge_weights.h);
+/// D above `max_distance` is a crease the flood does not cross. `labels` and
 /// `initial_foreground` have one entry per node; so has the result (1 = reached).
 /// Each connected region of the flood counts only when its seeds number at least
 /// `min_seed_ratio` times the square root of its nodes: a surface the box edge cuts meets the
