@@ -108,34 +108,43 @@ TEST(EdgeWeights, NormalisersComeFromTheRegion) {
 namespace grabcut3d {
 namespace {
 
-// Rough surfaces get filtered normals (normal_filter.h), clean ones keep theirs: on a clean
-// folded sheet the defaults give the raw normals' weights exactly, on a noisy grid a smaller
-// mean d_theta; and a region too small for the passes gets fewer (|region| / 64).
-TEST(EdgeWeights, NormalsAreFilteredOnRoughSurfacesOnly) {
+// Terraced surfaces (a depth camera's quantised depth: flat terraces and steps between them)
+// get filtered normals (normal_filter.h); others keep theirs: on a clean folded sheet (terraces,
+// hardly a step) and on a grid with noise on every vertex (steps, no terraces) the defaults
+// give the raw normals' weights exactly, on the terraced grid a smaller mean d_theta; and a
+// region too small for the passes gets none (|region| / 64).
+TEST(EdgeWeights, NormalsAreFilteredOnTerracedSurfacesOnly) {
   Parameters raw;
   raw.normal_filter_iterations = 0;
   const Parameters defaults;
   ASSERT_GT(defaults.normal_filter_iterations, 0);
+  auto same = [&](const SurfaceGraph& graph, const std::vector<std::uint8_t>& region) {
+    return computeEdgeWeights(graph, defaults, region).distance ==
+           computeEdgeWeights(graph, raw, region).distance;
+  };
 
   MeshArrays folded = testing::grid(40, 40);
   for (Eigen::Vector3f& p : folded.points)
     if (p.x() > 20) p.z() = p.x() - 20;
-  const SurfaceGraph clean = buildFaceGraph(folded);
-  EXPECT_EQ(computeEdgeWeights(clean, defaults, {}).distance,
-            computeEdgeWeights(clean, raw, {}).distance);
+  EXPECT_TRUE(same(buildFaceGraph(folded), {}));
 
   MeshArrays noisy = testing::grid(40, 40);
   for (Eigen::Vector3f& p : noisy.points)
     p.z() = 0.3f * std::sin(12.9898f * p.x() + 78.233f * p.y());
-  const SurfaceGraph rough = buildFaceGraph(noisy);
-  const EdgeWeights filtered = computeEdgeWeights(rough, defaults, {});
-  const EdgeWeights unfiltered = computeEdgeWeights(rough, raw, {});
+  EXPECT_TRUE(same(buildFaceGraph(noisy), {}));
+
+  // Heights rounded to steps of 0.5: plateaus joined by steps a face wide.
+  MeshArrays terraced = testing::grid(40, 40);
+  for (Eigen::Vector3f& p : terraced.points)
+    p.z() = 0.5f * std::round(2.0f * std::sin(0.9f * p.x() + 0.4f * p.y()));
+  const SurfaceGraph steps = buildFaceGraph(terraced);
+  const EdgeWeights filtered = computeEdgeWeights(steps, defaults, {});
+  const EdgeWeights unfiltered = computeEdgeWeights(steps, raw, {});
   EXPECT_LT(filtered.mean_angular, 0.5 * unfiltered.mean_angular);
   // 63 nodes: no pass at all.
-  std::vector<std::uint8_t> small(rough.numNodes(), 0);
+  std::vector<std::uint8_t> small(steps.numNodes(), 0);
   for (int i = 0; i < 63; ++i) small[i] = 1;
-  EXPECT_EQ(computeEdgeWeights(rough, defaults, small).distance,
-            computeEdgeWeights(rough, raw, small).distance);
+  EXPECT_TRUE(same(steps, small));
 }
 
 }  // namespace

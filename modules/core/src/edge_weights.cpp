@@ -26,23 +26,27 @@ double angularDistance(const Eigen::Vector3d& normal_i, const Eigen::Vector3d& p
 
 namespace {
 
-// A rough surface: more than a quarter of the region's links bend by more than `sigma` (normals
-// that far apart). A depth camera's mesh is (about 40% of an OSD frame's links: the depth
-// quantisation makes terraces with steps between them); a clean mesh is not, since its creases
-// are a small share of its links, and filtering would only round them off.
-bool isRough(const SurfaceGraph& graph, const std::vector<std::uint8_t>& region, double sigma) {
-  std::int64_t links = 0, bent = 0;
+// A depth camera's surface: terraces and steps. A Kinect frame's depth is quantised, so a
+// quarter or more of its links join faces of identical normals (|n_i - n_j| < 0.01, the flat
+// terraces) and another quarter or more bend by over `sigma` (the steps between them; an OSD
+// frame: about half and 40%). A clean mesh has the terraces but few steps (its creases are a
+// small share of its links); a coarse model (the PSB's) or a mesh with noise on every vertex
+// has steps but no terraces: filtering rounds their creases off, and they are left alone.
+bool isTerraced(const SurfaceGraph& graph, const std::vector<std::uint8_t>& region, double sigma) {
+  std::int64_t links = 0, steps = 0, flat = 0;
   for (std::int32_t i = 0; i < graph.numNodes(); ++i) {
     if (!region.empty() && !region[i]) continue;
     const Eigen::Vector3d& own = graph.normals[i];
     for (std::int64_t k = graph.offsets[i]; k < graph.offsets[i + 1]; ++k) {
       const Eigen::Vector3d& other = graph.normals[graph.neighbors[k]];
       if (own.isZero() || other.isZero()) continue;  // a degenerate face bends nothing
+      const double bend = (own - other).squaredNorm();
       ++links;
-      bent += (own - other).squaredNorm() > sigma * sigma;
+      steps += bend > sigma * sigma;
+      flat += bend < 1e-4;
     }
   }
-  return 4 * bent > links;
+  return 4 * steps > links && 4 * flat > links;
 }
 
 }  // namespace
@@ -71,7 +75,7 @@ EdgeWeights computeEdgeWeights(const SurfaceGraph& graph, const Parameters& para
   const int passes = static_cast<int>(
       std::min<std::int64_t>(parameters.normal_filter_iterations, region_nodes / 64));
   std::vector<Eigen::Vector3d> filtered;
-  if (passes > 0 && isRough(graph, region, parameters.normal_filter_sigma))
+  if (passes > 0 && isTerraced(graph, region, parameters.normal_filter_sigma))
     filtered = filteredNormals(graph, passes, parameters.normal_filter_sigma, region);
   const std::vector<Eigen::Vector3d>& normals = filtered.empty() ? graph.normals : filtered;
   for (std::int32_t i = 0; i < n; ++i) {

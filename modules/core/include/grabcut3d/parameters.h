@@ -20,10 +20,12 @@ struct Parameters {
   /// 0 passes: the raw face normals, as in the paper. 64 passes at 0.35 were fixed on the OSD
   /// learn frames (mean IoU 0.699 -> 0.838; the generated scenes unchanged): a depth camera's
   /// noise makes every link of a flat table look like a small crease and hides the shallow
-  /// crease around a low object (docs/parameters.md). Applied only to rough surfaces, where
-  /// more than a quarter of F's links bend by more than normal_filter_sigma (a clean mesh's
-  /// creases are far fewer, and filtering would round them off), and with at most |F| / 64
-  /// passes (the filter reaches about sqrt(passes) links: an eighth of F's extent at most).
+  /// crease around a low object (docs/parameters.md). Applied only to terraced surfaces, the
+  /// mark of quantised depth: more than a quarter of F's links join identical normals and more
+  /// than a quarter bend by over normal_filter_sigma (a clean mesh has few such steps, a coarse
+  /// model or per-vertex noise no terraces, and filtering only rounds their creases off: the
+  /// PSB parts lost 0.05 with it); and with at most |F| / 64 passes (the filter reaches about
+  /// sqrt(passes) links: an eighth of F's extent at most).
   int normal_filter_iterations = 64;
   double normal_filter_sigma = 0.35;
   /// Smoothness V = exp(-D / sigma_v). D has a mean near 1 by construction: sigma_v = 1 keeps a
