@@ -66,18 +66,17 @@ std::vector<NamedMethod> protocolMethods(const std::string& suite, const Learned
                                       {"pcl_lccp", pclLccp(learned.lccp)}};
   if (learned.ours_given) methods.push_back({"grabcut3d_given", grabcut3dMethod(learned.ours)});
   if (ablation) {
-    Parameters without_visibility;
-    without_visibility.hidden_part_weight = 1.0;
-    Parameters without_hole_bridge;
-    without_hole_bridge.hole_bridge_links = 0.0;
-    methods.push_back({"grabcut3d_without_visibility", grabcut3dMethod(without_visibility)});
-    methods.push_back({"grabcut3d_without_hole_bridge", grabcut3dMethod(without_hole_bridge)});
-    Parameters without_normal_filter;
-    without_normal_filter.normal_filter_iterations = 0;
-    Parameters without_box_edge;
-    without_box_edge.box_edge_max_distance = 0.0;
-    methods.push_back({"grabcut3d_without_normal_filter", grabcut3dMethod(without_normal_filter)});
-    methods.push_back({"grabcut3d_without_box_edge", grabcut3dMethod(without_box_edge)});
+    // Each idea beyond the paper switched off on its own.
+    const std::pair<const char*, void (*)(Parameters&)> switched_off[] = {
+        {"grabcut3d_without_visibility", [](Parameters& p) { p.hidden_part_weight = 1.0; }},
+        {"grabcut3d_without_hole_bridge", [](Parameters& p) { p.hole_bridge_links = 0.0; }},
+        {"grabcut3d_without_normal_filter", [](Parameters& p) { p.normal_filter_iterations = 0; }},
+        {"grabcut3d_without_box_edge", [](Parameters& p) { p.box_edge_max_distance = 0.0; }}};
+    for (const auto& [name, switch_off] : switched_off) {
+      Parameters parameters;
+      switch_off(parameters);
+      methods.push_back({name, grabcut3dMethod(parameters)});
+    }
   }
   if (suite == "osd") {  // the suite with colour
     Parameters colour;   // the colour term at the weight the OSD learn frames chose

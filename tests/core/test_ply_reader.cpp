@@ -139,22 +139,17 @@ TEST(PlyReader, OtherPropertiesAndElementsAreSkipped) {
 }
 
 TEST(PlyReader, BrokenFilesAreNamed) {
-  auto message = [](const std::string& path) {
+  // The message of the Error that `read` throws for `path`.
+  auto errorOf = [](auto read, const std::string& path) {
     try {
-      readBinaryPly(path);
+      read(path);
     } catch (const Error& error) {
       return std::string(error.what());
     }
     return std::string("no error");
   };
-  auto messageOfFormat = [](const std::string& path) {
-    try {
-      readPlyFormat(path);
-    } catch (const Error& error) {
-      return std::string(error.what());
-    }
-    return std::string("no error");
-  };
+  auto message = [&](const std::string& path) { return errorOf(readBinaryPly, path); };
+  auto messageOfFormat = [&](const std::string& path) { return errorOf(readPlyFormat, path); };
   const std::string truncated = temporaryPath("truncated.ply");
   writePly(truncated, "float", false, false, 3);
   EXPECT_NE(message(truncated).find(truncated + ": truncated PLY: the face element ends after 2 "
