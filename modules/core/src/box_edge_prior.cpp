@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "grabcut3d/error.h"
+#include "grabcut3d/graph_components.h"
 
 namespace grabcut3d {
 
@@ -65,24 +66,20 @@ std::vector<std::uint8_t> surfaceCrossingTheBox(const SurfaceGraph& graph,
       if (smooth(k) && outside(graph.neighbors[k])) return true;
     return false;
   };
-  std::vector<std::uint8_t> seen(n, 0), crossing(n, 0);
-  std::vector<std::int32_t> region;
-  for (std::int32_t start = 0; start < n; ++start) {
-    if (!labels[start] || seen[start] || !entered(start)) continue;
-    region.assign(1, start);
-    seen[start] = 1;
-    std::int64_t entries = 0;
-    for (std::size_t head = 0; head < region.size(); ++head) {
-      const std::int32_t i = region[head];
-      entries += entered(i);
-      for (std::int64_t k = graph.offsets[i]; k < graph.offsets[i + 1]; ++k) {
-        const std::int32_t j = graph.neighbors[k];
-        if (labels[j] && !seen[j] && smooth(k)) seen[j] = 1, region.push_back(j);
-      }
-    }
-    if (static_cast<double>(entries) >=
-        min_seed_ratio * std::sqrt(static_cast<double>(region.size())))
-      for (std::int32_t i : region) crossing[i] = 1;
+  std::vector<std::int32_t> region_of;
+  const std::int32_t regions = labelComponents(graph, labels, region_of, smooth);
+  std::vector<std::int64_t> entries(regions, 0), nodes(regions, 0);
+  for (std::int32_t i = 0; i < n; ++i) {
+    if (region_of[i] < 0) continue;
+    ++nodes[region_of[i]];
+    entries[region_of[i]] += entered(i);
+  }
+  std::vector<std::uint8_t> crossing(n, 0);
+  for (std::int32_t i = 0; i < n; ++i) {
+    const std::int32_t r = region_of[i];
+    crossing[i] = r >= 0 && entries[r] > 0 &&
+                  static_cast<double>(entries[r]) >=
+                      min_seed_ratio * std::sqrt(static_cast<double>(nodes[r]));
   }
   return crossing;
 }

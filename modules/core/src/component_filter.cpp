@@ -6,37 +6,11 @@
 #include <unordered_map>
 
 #include "grabcut3d/error.h"
+#include "grabcut3d/graph_components.h"
 
 namespace grabcut3d {
 
 namespace {
-
-// Connected parts of the nodes with `member` set, over the graph's links: part id per node
-// (-1 outside), in order of their smallest node.
-std::int32_t labelParts(const SurfaceGraph& graph, const std::vector<std::uint8_t>& member,
-                        std::vector<std::int32_t>& part) {
-  const std::int32_t n = graph.numNodes();
-  part.assign(n, -1);
-  std::vector<std::int32_t> queue;
-  std::int32_t count = 0;
-  for (std::int32_t seed = 0; seed < n; ++seed) {
-    if (!member[seed] || part[seed] >= 0) continue;
-    const std::int32_t id = count++;
-    part[seed] = id;
-    queue.assign(1, seed);
-    for (std::size_t head = 0; head < queue.size(); ++head) {
-      const std::int32_t i = queue[head];
-      for (std::int64_t k = graph.offsets[i]; k < graph.offsets[i + 1]; ++k) {
-        const std::int32_t j = graph.neighbors[k];
-        if (member[j] && part[j] < 0) {
-          part[j] = id;
-          queue.push_back(j);
-        }
-      }
-    }
-  }
-  return count;
-}
 
 // The kept nodes bucketed in cubes of side `radius`: a node within radius of a point lies in
 // one of the 27 cubes around the point's cube. (The core needs only Eigen: no kd-tree here.)
@@ -95,7 +69,7 @@ std::vector<std::uint8_t> keepLargestComponent(const SurfaceGraph& graph,
                 ": expected a finite length >= 0");
   }
   std::vector<std::int32_t> part;
-  const std::int32_t parts = labelParts(graph, labels, part);
+  const std::int32_t parts = labelComponents(graph, labels, part);
   std::vector<double> part_weight(parts, 0.0);
   for (std::int32_t i = 0; i < n; ++i)
     if (part[i] >= 0) part_weight[part[i]] += node_weight[i];
@@ -116,7 +90,7 @@ std::vector<std::uint8_t> keepLargestComponent(const SurfaceGraph& graph,
 
   if (hole_bridge > 0.0 && parts > 1) {
     std::vector<std::int32_t> piece;  // the graph's own connected pieces, labels ignored
-    const std::int32_t pieces = labelParts(graph, std::vector<std::uint8_t>(n, 1), piece);
+    const std::int32_t pieces = labelComponents(graph, std::vector<std::uint8_t>(n, 1), piece);
     // Only border nodes face a hole: a part is bridged by them, and only to them.
     std::vector<std::int32_t> piece_of(parts, -1);
     std::vector<std::vector<std::int32_t>> border_of(parts);
