@@ -67,7 +67,8 @@ std::vector<std::uint8_t> surfaceCrossingTheBox(const SurfaceGraph& graph,
     return false;
   };
   std::vector<std::int32_t> region_of;
-  const std::int32_t regions = labelComponents(graph, labels, region_of, smooth);
+  const std::int32_t regions = labelComponents(
+      graph, labels, region_of, [&](std::int32_t, std::int64_t k) { return smooth(k); });
   std::vector<std::int64_t> entries(regions, 0), nodes(regions, 0);
   for (std::int32_t i = 0; i < n; ++i) {
     if (region_of[i] < 0) continue;

@@ -1,8 +1,10 @@
 #include "grabcut3d/click_simulation.h"
 
+#include <algorithm>
 #include <string>
 
 #include "grabcut3d/error.h"
+#include "grabcut3d/graph_components.h"
 
 namespace grabcut3d {
 
@@ -18,32 +20,28 @@ SimulatedClick largestErrorCentre(const SurfaceGraph& graph,
   std::vector<std::uint8_t> kind(n, 0);
   for (std::int32_t i = 0; i < n; ++i)
     if (bool(labels[i]) != bool(truth[i])) kind[i] = labels[i] ? 1 : 2;
-  std::vector<std::int32_t> region(n, -1), queue, best_nodes;
+  // The wrong regions: connected nodes of one error kind.
+  std::vector<std::uint8_t> wrong(n);
+  for (std::int32_t i = 0; i < n; ++i) wrong[i] = kind[i] != 0;
+  std::vector<std::int32_t> region;
+  const std::int32_t regions = labelComponents(
+      graph, wrong, region,
+      [&](std::int32_t i, std::int64_t k) { return kind[graph.neighbors[k]] == kind[i]; });
   SimulatedClick best;
-  std::int32_t count = 0;
-  for (std::int32_t seed = 0; seed < n; ++seed) {
-    if (!kind[seed] || region[seed] >= 0) continue;
-    region[seed] = count;
-    queue.assign(1, seed);
-    for (std::size_t head = 0; head < queue.size(); ++head) {
-      const std::int32_t i = queue[head];
-      for (std::int64_t k = graph.offsets[i]; k < graph.offsets[i + 1]; ++k) {
-        const std::int32_t j = graph.neighbors[k];
-        if (kind[j] == kind[seed] && region[j] < 0) region[j] = count, queue.push_back(j);
-      }
-    }
-    if (static_cast<std::int64_t>(queue.size()) > best.region_nodes) {
-      best.region_nodes = static_cast<std::int64_t>(queue.size());
-      best.object = kind[seed] == 2;
-      best_nodes = queue;
-    }
-    ++count;
-  }
-  if (best_nodes.empty()) return best;
+  if (regions == 0) return best;
+  std::vector<std::int64_t> size(regions, 0);
+  for (std::int32_t i = 0; i < n; ++i)
+    if (region[i] >= 0) ++size[region[i]];
+  // The largest; ties to the region holding the smallest node (the lower id).
+  const std::int32_t id =
+      static_cast<std::int32_t>(std::max_element(size.begin(), size.end()) - size.begin());
+  std::vector<std::int32_t> best_nodes, queue;
+  for (std::int32_t i = 0; i < n; ++i)
+    if (region[i] == id) best_nodes.push_back(i);
+  best.region_nodes = size[id];
+  best.object = kind[best_nodes.front()] == 2;
   // Hops from the boundary: a breadth-first search from every boundary node at once.
-  const std::int32_t id = region[best_nodes.front()];
   std::vector<std::int32_t> hops(n, -1);
-  queue.clear();
   for (std::int32_t i : best_nodes) {
     bool boundary = graph.degree(i) < 3;
     for (std::int64_t k = graph.offsets[i]; k < graph.offsets[i + 1] && !boundary; ++k)

@@ -7,10 +7,10 @@
 
 namespace grabcut3d {
 
-/// Connected parts of the nodes with `member` set (one flag per node), over the links k for
-/// which `joins(k)` holds (k indexes SurfaceGraph::neighbors; a link must join in both
-/// directions for the parts to be symmetric, as D and the labels are). `part` gets one entry per
-/// node: the part's id, in order of the parts' smallest nodes, -1 outside `member`. Returns the
+/// Connected parts of the nodes with `member` set (one flag per node), over the links k from
+/// node i for which `joins(i, k)` holds (k indexes SurfaceGraph::neighbors; a link must join in
+/// both directions for the parts to be symmetric, as D and the labels are). `part` gets one entry
+/// per node: the part's id, in order of the parts' smallest nodes, -1 outside `member`. Returns the
 /// number of parts.
 template <typename Joins>
 std::int32_t labelComponents(const SurfaceGraph& graph, const std::vector<std::uint8_t>& member,
@@ -28,7 +28,7 @@ std::int32_t labelComponents(const SurfaceGraph& graph, const std::vector<std::u
       const std::int32_t i = queue[head];
       for (std::int64_t k = graph.offsets[i]; k < graph.offsets[i + 1]; ++k) {
         const std::int32_t j = graph.neighbors[k];
-        if (member[j] && part[j] < 0 && joins(k)) {
+        if (member[j] && part[j] < 0 && joins(i, k)) {
           part[j] = id;
           queue.push_back(j);
         }
@@ -42,7 +42,7 @@ std::int32_t labelComponents(const SurfaceGraph& graph, const std::vector<std::u
 inline std::int32_t labelComponents(const SurfaceGraph& graph,
                                     const std::vector<std::uint8_t>& member,
                                     std::vector<std::int32_t>& part) {
-  return labelComponents(graph, member, part, [](std::int64_t) { return true; });
+  return labelComponents(graph, member, part, [](std::int32_t, std::int64_t) { return true; });
 }
 
 }  // namespace grabcut3d
