@@ -48,6 +48,24 @@ void expectSameMesh(const pcl::PolygonMesh& a, const pcl::PolygonMesh& b) {
     ASSERT_EQ(a.polygons[f].vertices, b.polygons[f].vertices) << "face " << f;
 }
 
+// A little-endian PLY of `vertices` float x, y, z vertices and one face whose index list has the
+// types `list_types` (count type, item type), then `body` after the header.
+void writeFaceListPly(const std::string& path, int vertices, const std::string& list_types,
+                      const std::string& body) {
+  std::ofstream(path, std::ios::binary)
+      << "ply\nformat binary_little_endian 1.0\nelement vertex " << vertices
+      << "\nproperty float x\nproperty float y\nproperty float z\nelement face 1\n"
+         "property list "
+      << list_types << " vertex_indices\nend_header\n"
+      << body;
+}
+
+// The bytes of `value` as they lie in memory (this host is little-endian, as the tests' files).
+template <typename T>
+std::string bytesOf(const T& value) {
+  return std::string(reinterpret_cast<const char*>(&value), sizeof value);
+}
+
 // A PLY written byte by byte: `vertex_type` float or double, optional extra properties and
 // element, either byte order.
 void writePly(const std::string& path, const std::string& vertex_type, bool big_endian, bool extras,
@@ -166,44 +184,20 @@ TEST(PlyReader, BrokenFilesAreNamed) {
       << message(truncated);
 
   const std::string negative = temporaryPath("negative.ply");
-  {
-    std::string text =
-        "ply\nformat binary_little_endian 1.0\nelement vertex 0\nproperty float x\n"
-        "property float y\nproperty float z\nelement face 1\n"
-        "property list int int vertex_indices\nend_header\n";
-    const std::int32_t count = -1;
-    text.append(reinterpret_cast<const char*>(&count), 4);
-    std::ofstream(negative, std::ios::binary) << text;
-  }
+  writeFaceListPly(negative, 0, "int int", bytesOf(std::int32_t{-1}));
   EXPECT_NE(message(negative).find("list 'vertex_indices' has the count -1"), std::string::npos)
       << message(negative);
   // A float count far beyond any integer type (found by fuzz_ply: its conversion was undefined).
   const std::string huge_count = temporaryPath("huge_count.ply");
-  {
-    std::string text =
-        "ply\nformat binary_little_endian 1.0\nelement vertex 0\nproperty float x\n"
-        "property float y\nproperty float z\nelement face 1\n"
-        "property list float int vertex_indices\nend_header\n";
-    const float count = 3e32f;
-    text.append(reinterpret_cast<const char*>(&count), 4);
-    std::ofstream(huge_count, std::ios::binary) << text;
-  }
+  writeFaceListPly(huge_count, 0, "float int", bytesOf(3e32f));
   EXPECT_NE(message(huge_count).find("list 'vertex_indices' has the count"), std::string::npos)
       << message(huge_count);
   // Float indices that are NaN or beyond uint32 become the largest index, for the mesh checks
   // to name (found by fuzz_ply: their conversion was undefined).
   const std::string float_indices = temporaryPath("float_indices.ply");
-  {
-    std::string text =
-        "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
-        "property float y\nproperty float z\nelement face 1\n"
-        "property list uchar float vertex_indices\nend_header\n";
-    text.append(36, '\0');
-    const float indices[3] = {std::nanf(""), -1.0f, 2.0f};
-    text.push_back(3);
-    text.append(reinterpret_cast<const char*>(indices), sizeof indices);
-    std::ofstream(float_indices, std::ios::binary) << text;
-  }
+  const float indices[3] = {std::nanf(""), -1.0f, 2.0f};
+  writeFaceListPly(float_indices, 3, "uchar float",
+                   std::string(36, '\0') + char(3) + bytesOf(indices));
   const pcl::PolygonMesh odd_indices = readBinaryPly(float_indices);
   ASSERT_EQ(odd_indices.polygons.size(), 1u);
   const auto& odd = odd_indices.polygons[0].vertices;
@@ -215,16 +209,7 @@ TEST(PlyReader, BrokenFilesAreNamed) {
   // A count the type allows but the file cannot hold is refused before the read buffer grows
   // for it (found by fuzz_ply: 8.7e8 four-byte indices made a 3.5 GB allocation).
   const std::string long_list = temporaryPath("long_list.ply");
-  {
-    std::string text =
-        "ply\nformat binary_little_endian 1.0\nelement vertex 0\nproperty float x\n"
-        "property float y\nproperty float z\nelement face 1\n"
-        "property list uint int vertex_indices\nend_header\n";
-    const std::uint32_t count = 865309568u;
-    text.append(reinterpret_cast<const char*>(&count), 4);
-    text.append(64, '\0');
-    std::ofstream(long_list, std::ios::binary) << text;
-  }
+  writeFaceListPly(long_list, 0, "uint int", bytesOf(865309568u) + std::string(64, '\0'));
   EXPECT_NE(message(long_list).find(long_list + ": truncated PLY: the face element ends after 0 "
                                                 "of its 1 items"),
             std::string::npos)
