@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include "grabcut3d/error.h"
+#include "grabcut3d/graph_components.h"
 #include "grabcut3d/large_page_allocator.h"
 #include "mesh_errors.h"
 #include "polygon_geometry.h"
@@ -332,23 +333,8 @@ SurfaceGraph buildFaceGraph(const MeshArrays& mesh, const std::vector<std::int32
   stats.orientation_conflicts = conflict_ends / 2;
 
   // Components of the whole face graph (non-manifold links included).
-  std::vector<std::uint8_t> seen(num_faces, 0);
-  for (std::int32_t seed = 0; seed < num_faces; ++seed) {
-    if (seen[seed]) continue;
-    ++stats.components;
-    seen[seed] = 1;
-    queue.assign(1, seed);
-    for (std::size_t head = 0; head < queue.size(); ++head) {
-      const std::int32_t f = queue[head];
-      for (std::int64_t k = graph.offsets[f]; k < graph.offsets[f + 1]; ++k) {
-        const std::int32_t g = graph.neighbors[k];
-        if (!seen[g]) {
-          seen[g] = 1;
-          queue.push_back(g);
-        }
-      }
-    }
-  }
+  std::vector<std::int32_t> component;
+  stats.components = labelComponents(graph, std::vector<std::uint8_t>(num_faces, 1), component);
   if (report) *report = stats;
   return graph;
 }
