@@ -43,6 +43,23 @@ TEST(MeshGraph, TetrahedronIsClosedAndSymmetric) {
   for (std::int32_t f = 0; f < 4; ++f) EXPECT_GT(graph.normals[f].dot(graph.positions[f]), 0.0);
 }
 
+TEST(MeshGraph, CountsEachSeparatePieceAsAComponent) {
+  // Two tetrahedra apart and a grid beside them: three pieces, no link between them.
+  MeshArrays mesh = testing::withMovedCopy(testing::tetrahedron(), {10.0f, 0.0f, 0.0f});
+  const MeshArrays flat = testing::grid(2, 1);
+  const auto first = static_cast<std::int32_t>(mesh.points.size());
+  for (const Eigen::Vector3f& p : flat.points) mesh.points.push_back(p + Eigen::Vector3f(0, 10, 0));
+  for (std::int64_t f = 0; f < flat.numFaces(); ++f)
+    mesh.addFace({first + flat.face_vertices[flat.face_offsets[f]],
+                  first + flat.face_vertices[flat.face_offsets[f] + 1],
+                  first + flat.face_vertices[flat.face_offsets[f] + 2]});
+  MeshTopologyReport report;
+  const SurfaceGraph graph = buildFaceGraph(mesh, &report);
+  checkSurfaceGraph(graph);
+  EXPECT_EQ(graph.numNodes(), 12);
+  EXPECT_EQ(report.components, 3);
+}
+
 TEST(MeshGraph, GridCountsBoundaryAndInteriorEdges) {
   const int nx = 5, ny = 3;
   MeshTopologyReport report;
