@@ -1,4 +1,8 @@
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+# What every program shares: the command-line step (common/command_line.h).
+add_library(grabcut3d_app_common INTERFACE)
+target_include_directories(grabcut3d_app_common INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/common)
+target_link_libraries(grabcut3d_app_common INTERFACE Boost::program_options)
 add_subdirectory(cli)
 add_subdirectory(sweep)
 add_subdirectory(eval)

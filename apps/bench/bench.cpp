@@ -25,6 +25,7 @@
 #include <boost/program_options.hpp>
 
 #include "baseline.h"
+#include "command_line.h"
 #include "flow_compare.h"
 #include "grabcut3d/box_region.h"
 #include "grabcut3d/error.h"
@@ -266,13 +267,7 @@ int main(int argc, char** argv) try {
       "ply-load", po::value(&ply_load),
       "only compare pcl::PLYReader with the direct binary PLY reader on files of these sizes "
       "(e.g. 1M,10M), written to --out and removed afterwards");
-  po::variables_map values;
-  po::store(po::parse_command_line(argc, argv, options), values);
-  if (values.count("help")) {
-    std::cout << options << "\n";
-    return 0;
-  }
-  po::notify(values);
+  if (!apps::parseArguments(options, argc, argv)) return 0;
   if (repeat < 1 || big_repeat < 1) throw Error("--repeat and --big-repeat must be at least 1");
   if (input != "vtk" && input != "pcl") throw Error("--input: vtk or pcl");
   std::filesystem::create_directories(out);

@@ -3,16 +3,13 @@
 #include <string>
 #include <vector>
 
-#include <boost/program_options/options_description.hpp>
-#include <boost/program_options/variables_map.hpp>
+#include "command_line.h"
 
 namespace grabcut3d::cli {
 
-/// Parses a command's arguments into `options`' targets. Returns false after printing the
-/// help when --help was given; unknown or missing options throw program_options errors, which
-/// main() reports with exit status 2.
-bool parseArguments(const boost::program_options::options_description& options,
-                    const std::vector<std::string>& arguments);
+// Unknown or missing options throw program_options errors, which main() reports with exit
+// status 2.
+using apps::parseArguments;
 
 /// Each command takes its own arguments (after the command word) and returns the exit status:
 /// 0 done, 2 bad input (the message names the file and the problem). Errors reach main()

@@ -27,23 +27,6 @@ constexpr const char* kUsage =
 
 }  // namespace
 
-namespace grabcut3d::cli {
-
-bool parseArguments(const boost::program_options::options_description& options,
-                    const std::vector<std::string>& arguments) {
-  namespace po = boost::program_options;
-  po::variables_map values;
-  po::store(po::command_line_parser(arguments).options(options).run(), values);
-  if (values.count("help")) {
-    std::cout << options << "\n";
-    return false;
-  }
-  po::notify(values);
-  return true;
-}
-
-}  // namespace grabcut3d::cli
-
 int main(int argc, char** argv) {
   if (argc < 2) {
     std::cerr << kUsage;

@@ -17,6 +17,6 @@ find_package(VTK 9.1 REQUIRED COMPONENTS CommonDataModel IOImage)
 target_link_libraries(grabcut3d_eval PRIVATE
   grabcut3d::core grabcut3d::cloud grabcut3d::evaluation ${PCL_LIBRARIES}
   VTK::CommonDataModel VTK::IOImage
-  Boost::program_options nlohmann_json::nlohmann_json)
+  grabcut3d_app_common nlohmann_json::nlohmann_json)
 target_include_directories(grabcut3d_eval PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_options(grabcut3d_eval PRIVATE -Wall -Wextra)

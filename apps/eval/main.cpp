@@ -14,6 +14,7 @@
 #include <boost/program_options.hpp>
 
 #include "click_protocol.h"
+#include "command_line.h"
 #include "grabcut3d/binary_scores.h"
 #include "grabcut3d/error.h"
 #include "grabcut3d/io.h"
@@ -284,13 +285,9 @@ int main(int argc, char** argv) try {
       "pcl_lccp concavity tolerance (degrees)")(
       "lccp-seed", po::value(&learned.lccp.seed)->default_value(learned.lccp.seed),
       "pcl_lccp seed resolution (scene units)");
-  po::variables_map values;
-  po::store(po::parse_command_line(argc, argv, options), values);
-  if (values.count("help")) {
-    std::cout << options << "\n";
-    return 0;
-  }
-  po::notify(values);
+  const std::optional<po::variables_map> parsed = apps::parseArguments(options, argc, argv);
+  if (!parsed) return 0;
+  const po::variables_map& values = *parsed;
   pcl::console::setVerbosityLevel(pcl::console::L_ERROR);  // PCL's GrabCut logs every pass
   if (suite != "synthetic" && suite != "osd" && suite != "psb")
     throw Error("--suite must be synthetic, osd or psb (got '" + suite + "')");

@@ -8,6 +8,7 @@
 
 #include <boost/program_options.hpp>
 
+#include "command_line.h"
 #include "grabcut3d/binary_scores.h"
 #include "grabcut3d/error.h"
 #include "grabcut3d/mesh_graph.h"
@@ -60,13 +61,7 @@ int main(int argc, char** argv) try {
       "sigma-u", po::value(&sigma_u_list)->default_value(sigma_u_list), "sigma_u values")(
       "gamma", po::value(&gamma_list)->default_value(gamma_list), "gamma values")(
       "no-filter", po::bool_switch(&no_filter), "without the largest-component filter");
-  po::variables_map values;
-  po::store(po::parse_command_line(argc, argv, options), values);
-  if (values.count("help")) {
-    std::cout << options << "\n";
-    return 0;
-  }
-  po::notify(values);
+  if (!apps::parseArguments(options, argc, argv)) return 0;
 
   std::vector<SceneCase> cases;
   for (std::int64_t faces : parseList<std::int64_t>(faces_list, "faces")) {

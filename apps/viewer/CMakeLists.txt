@@ -6,7 +6,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
 add_executable(grabcut3d_viewer_app viewer.cpp box_style.cpp)
 set_target_properties(grabcut3d_viewer_app PROPERTIES OUTPUT_NAME grabcut3d_viewer)
 target_link_libraries(grabcut3d_viewer_app PRIVATE
-  grabcut3d::core grabcut3d::viewer Boost::program_options
+  grabcut3d::core grabcut3d::viewer grabcut3d_app_common
   VTK::InteractionStyle VTK::RenderingCore VTK::RenderingFreeType VTK::RenderingOpenGL2)
 target_compile_definitions(grabcut3d_viewer_app PRIVATE
   GRABCUT3D_DEMO_SCENE="${PROJECT_SOURCE_DIR}/datasets/demo/scene.ply")

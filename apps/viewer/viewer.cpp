@@ -20,6 +20,7 @@
 #include <boost/program_options.hpp>
 
 #include "box_style.h"
+#include "command_line.h"
 #include "grabcut3d/error.h"
 #include "grabcut3d/grabcut3d_mesh.h"
 #include "grabcut3d/io.h"
@@ -359,14 +360,10 @@ int run(int argc, char** argv) {
       "height", po::value(&height)->default_value(height), "window height");
   po::positional_options_description positional;
   positional.add("scene", 1);
-  po::variables_map values;
-  po::store(po::command_line_parser(argc, argv).options(options).positional(positional).run(),
-            values);
-  if (values.count("help")) {
-    std::cout << options << "\n";
-    return 0;
-  }
-  po::notify(values);
+  const std::optional<po::variables_map> parsed =
+      apps::parseArguments(options, argc, argv, positional);
+  if (!parsed) return 0;
+  const po::variables_map& values = *parsed;
   if (width < 64 || height < 64 || width > 8192 || height > 8192) {
     throw Error("--width and --height must lie in [64, 8192]");
   }
