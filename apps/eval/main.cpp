@@ -255,24 +255,7 @@ int main(int argc, char** argv) try {
       po::value(&click_parameters.click_background_reach)
           ->default_value(click_parameters.click_background_reach),
       "with --clicks: the reach of a background click's evidence (0: constraints only)")(
-      "gamma", po::value(&learned.ours.gamma), "grabcut3d_given: gamma (default the library's)")(
-      "sigma-u", po::value(&learned.ours.sigma_u), "grabcut3d_given: sigma_u")(
-      "sigma-v", po::value(&learned.ours.sigma_v), "grabcut3d_given: sigma_v")(
-      "hole-bridge", po::value(&learned.ours.hole_bridge_links),
-      "grabcut3d_given: hole_bridge_links")(
-      "max-iterations", po::value(&learned.ours.max_iterations), "grabcut3d_given: max_iterations")(
-      "hidden-weight", po::value(&learned.ours.hidden_part_weight),
-      "grabcut3d_given: hidden_part_weight")("colour-weight",
-                                             po::value(&learned.ours.colour_weight),
-                                             "grabcut3d_given: colour_weight (0 = off)")(
-      "normal-filter", po::value(&learned.ours.normal_filter_iterations),
-      "grabcut3d_given: normal_filter_iterations (0 = off)")(
-      "normal-filter-sigma", po::value(&learned.ours.normal_filter_sigma),
-      "grabcut3d_given: normal_filter_sigma")("box-edge",
-                                              po::value(&learned.ours.box_edge_max_distance),
-                                              "grabcut3d_given: box_edge_max_distance (0 = off)")(
-      "box-edge-span", po::value(&learned.ours.box_edge_min_span),
-      "grabcut3d_given: box_edge_min_span")(
+
       "mincut-radius",
       po::value(&learned.mincut.radius_factor)->default_value(learned.mincut.radius_factor),
       "pcl_mincut radius factor")(
@@ -285,6 +268,23 @@ int main(int argc, char** argv) try {
       "pcl_lccp concavity tolerance (degrees)")(
       "lccp-seed", po::value(&learned.lccp.seed)->default_value(learned.lccp.seed),
       "pcl_lccp seed resolution (scene units)");
+  // Any of these makes grabcut3d_given: ours with the given values, the library's for the rest.
+  po::options_description ours_options(
+      "grabcut3d_given (ours with these values, default the library's)");
+  ours_options.add_options()("gamma", po::value(&learned.ours.gamma), "gamma")(
+      "sigma-u", po::value(&learned.ours.sigma_u), "sigma_u")(
+      "sigma-v", po::value(&learned.ours.sigma_v), "sigma_v")(
+      "hole-bridge", po::value(&learned.ours.hole_bridge_links), "hole_bridge_links")(
+      "max-iterations", po::value(&learned.ours.max_iterations), "max_iterations")(
+      "hidden-weight", po::value(&learned.ours.hidden_part_weight), "hidden_part_weight")(
+      "colour-weight", po::value(&learned.ours.colour_weight), "colour_weight (0 = off)")(
+      "normal-filter", po::value(&learned.ours.normal_filter_iterations),
+      "normal_filter_iterations (0 = off)")(
+      "normal-filter-sigma", po::value(&learned.ours.normal_filter_sigma), "normal_filter_sigma")(
+      "box-edge", po::value(&learned.ours.box_edge_max_distance),
+      "box_edge_max_distance (0 = off)")(
+      "box-edge-span", po::value(&learned.ours.box_edge_min_span), "box_edge_min_span");
+  options.add(ours_options);
   const std::optional<po::variables_map> parsed = apps::parseArguments(options, argc, argv);
   if (!parsed) return 0;
   const po::variables_map& values = *parsed;
@@ -292,10 +292,8 @@ int main(int argc, char** argv) try {
   if (suite != "synthetic" && suite != "osd" && suite != "psb")
     throw Error("--suite must be synthetic, osd or psb (got '" + suite + "')");
   if (data.empty() || out.empty()) throw Error("--data and --out are required");
-  for (const char* option :
-       {"gamma", "sigma-u", "sigma-v", "hole-bridge", "max-iterations", "hidden-weight",
-        "colour-weight", "normal-filter", "normal-filter-sigma", "box-edge", "box-edge-span"})
-    learned.ours_given = learned.ours_given || values.count(option) > 0;
+  for (const auto& option : ours_options.options())
+    learned.ours_given = learned.ours_given || values.count(option->long_name()) > 0;
   validateParameters(learned.ours);
   validateParameters(click_parameters);
   if (values.count("clicks") && (clicks < 1 || clicks > 50))
