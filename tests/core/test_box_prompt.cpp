@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <Eigen/Geometry>
 
 #include "grabcut3d/box_prompt.h"
@@ -54,6 +56,18 @@ TEST(BoxPrompt, ContainsOnlyWhatProjectsIntoTheRectangleInFront) {
   wide.rect.u_max = 450.75;
   EXPECT_TRUE(wide.contains({0.25, 0.0, 1.0}));
   EXPECT_FALSE(wide.contains({0.2501, 0.0, 1.0}));
+}
+
+TEST(PixelRect, ContainsItsBoundsAndNothingBeyond) {
+  const PixelRect rect{10, 20, 30, 40};
+  EXPECT_TRUE(rect.contains({10, 20}));
+  EXPECT_TRUE(rect.contains({30, 40}));
+  EXPECT_TRUE(rect.contains({20, 30}));
+  EXPECT_FALSE(rect.contains({9.999, 30}));
+  EXPECT_FALSE(rect.contains({30.001, 30}));
+  EXPECT_FALSE(rect.contains({20, 19.999}));
+  EXPECT_FALSE(rect.contains({20, 40.001}));
+  EXPECT_FALSE(rect.contains({std::nan(""), 30}));
 }
 
 TEST(BoxPrompt, DepthRangeLimitsTheFrustum) {

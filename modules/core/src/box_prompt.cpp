@@ -32,9 +32,7 @@ bool BoxPrompt::contains(const Eigen::Vector3d& world_point) const {
   const Eigen::Vector3d c = camera.toCamera(world_point);
   if (!(c.z() > 0.0)) return false;
   if (depth && (c.z() < depth->first || c.z() > depth->second)) return false;
-  const Eigen::Vector2d pixel = camera.project(c);
-  return pixel.x() >= rect.u_min && pixel.x() <= rect.u_max && pixel.y() >= rect.v_min &&
-         pixel.y() <= rect.v_max;
+  return rect.contains(camera.project(c));
 }
 
 void validateCamera(const PinholeCamera& camera, const std::string& where) {

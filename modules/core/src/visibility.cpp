@@ -32,10 +32,7 @@ std::vector<std::uint8_t> visibleInBoxes(const std::vector<Eigen::Vector3d>& poi
       const Eigen::Vector3d c = box.camera.toCamera(points[i]);
       if (!(c.z() > 0.0)) continue;
       pixel[i] = box.camera.project(c);
-      const Eigen::Vector2d& p = pixel[i];
-      if (!(p.x() >= box.rect.u_min && p.x() <= box.rect.u_max && p.y() >= box.rect.v_min &&
-            p.y() <= box.rect.v_max))
-        continue;
+      if (!box.rect.contains(pixel[i])) continue;
       depth[i] = c.z();
       cell_of[i] = 0;
       ++in_box;

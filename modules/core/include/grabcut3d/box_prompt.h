@@ -40,6 +40,10 @@ void validateCamera(const PinholeCamera& camera, const std::string& where);
 /// A pixel rectangle [u_min, u_max] x [v_min, v_max], bounds included.
 struct PixelRect {
   double u_min = 0, v_min = 0, u_max = 0, v_max = 0;
+
+  bool contains(const Eigen::Vector2d& pixel) const {
+    return pixel.x() >= u_min && pixel.x() <= u_max && pixel.y() >= v_min && pixel.y() <= v_max;
+  }
 };
 
 /// One box drawn by the user: the camera it was drawn in, the rectangle, and an optional
