@@ -72,7 +72,9 @@ std::vector<NamedMethod> protocolMethods(const std::string& suite, const Learned
         {"grabcut3d_without_visibility", [](Parameters& p) { p.hidden_part_weight = 1.0; }},
         {"grabcut3d_without_hole_bridge", [](Parameters& p) { p.hole_bridge_links = 0.0; }},
         {"grabcut3d_without_normal_filter", [](Parameters& p) { p.normal_filter_iterations = 0; }},
-        {"grabcut3d_without_box_edge", [](Parameters& p) { p.box_edge_max_distance = 0.0; }}};
+        {"grabcut3d_without_box_edge", [](Parameters& p) { p.box_edge_max_distance = 0.0; }},
+        {"grabcut3d_without_filtered_sigma_u",
+         [](Parameters& p) { p.filtered_sigma_u_factor = 1.0; }}};
     for (const auto& [name, switch_off] : switched_off) {
       Parameters parameters;
       switch_off(parameters);
@@ -236,7 +238,8 @@ int main(int argc, char** argv) try {
       "ablation", po::bool_switch(&ablation),
       "also ours with each idea beyond the paper off in turn (grabcut3d_without_visibility, "
       "grabcut3d_without_hole_bridge, grabcut3d_without_normal_filter, "
-      "grabcut3d_without_box_edge; grabcut3d_paper is ours without the component filter)")(
+      "grabcut3d_without_box_edge, grabcut3d_without_filtered_sigma_u; grabcut3d_paper is ours "
+      "without the component filter)")(
       "images", po::value(&images),
       "osd: write each case's frame with the prediction marked to this folder (created)")(
       "sweep", po::bool_switch(&do_sweep), "also ours' (gamma, sigma_u, sigma_v) grid, learn part")(
@@ -273,6 +276,8 @@ int main(int argc, char** argv) try {
       "grabcut3d_given (ours with these values, default the library's)");
   ours_options.add_options()("gamma", po::value(&learned.ours.gamma), "gamma")(
       "sigma-u", po::value(&learned.ours.sigma_u), "sigma_u")(
+      "filtered-sigma-u", po::value(&learned.ours.filtered_sigma_u_factor),
+      "filtered_sigma_u_factor (1 = sigma_u everywhere)")(
       "sigma-v", po::value(&learned.ours.sigma_v), "sigma_v")(
       "hole-bridge", po::value(&learned.ours.hole_bridge_links), "hole_bridge_links")(
       "max-iterations", po::value(&learned.ours.max_iterations), "max_iterations")(

@@ -83,6 +83,29 @@ TEST(DataTerm, FacesFarFromTheBackgroundCostMore) {
   }
 }
 
+TEST(DataTerm, FilteredNormalsScaleSigmaU) {
+  // The same strip and weights, once marked as coming from filtered normals: the cost is
+  // 1 - exp(-G / (sigma_u * factor)) there, 1 - exp(-G / sigma_u) otherwise; g is the same.
+  const SurfaceGraph graph = buildFaceGraph(testing::grid(20, 1));
+  std::vector<std::uint8_t> foreground(graph.numNodes(), 1);
+  foreground[0] = foreground[1] = 0;
+  Parameters parameters;
+  parameters.filtered_sigma_u_factor = 3.0;
+  EdgeWeights weights = computeEdgeWeights(graph, parameters, foreground);
+  ASSERT_FALSE(weights.normals_filtered);  // a flat strip is not terraced
+  const DataTerm raw = computeDataTerm(graph, weights, foreground, parameters);
+  weights.normals_filtered = true;
+  const DataTerm softer = computeDataTerm(graph, weights, foreground, parameters);
+  ASSERT_GT(raw.mean_path_distance, 0.0);
+  EXPECT_EQ(softer.path_distance, raw.path_distance);
+  for (std::int32_t f = 2; f < graph.numNodes(); ++f) {
+    const double G = raw.path_distance[f] / raw.mean_path_distance;
+    EXPECT_NEAR(raw.background_cost[f], 1.0 - std::exp(-G / parameters.sigma_u), 1e-12);
+    EXPECT_NEAR(softer.background_cost[f], 1.0 - std::exp(-G / (3.0 * parameters.sigma_u)), 1e-12);
+    EXPECT_LT(softer.background_cost[f], raw.background_cost[f]);
+  }
+}
+
 TEST(DataTerm, ForegroundWithoutBackgroundAroundIsUnreachable) {
   const SurfaceGraph graph = buildFaceGraph(testing::grid(2, 2));
   const std::vector<std::uint8_t> everything(graph.numNodes(), 1);

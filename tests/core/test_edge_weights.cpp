@@ -119,8 +119,12 @@ TEST(EdgeWeights, NormalsAreFilteredOnTerracedSurfacesOnly) {
   const Parameters defaults;
   ASSERT_GT(defaults.normal_filter_iterations, 0);
   auto same = [&](const SurfaceGraph& graph, const std::vector<std::uint8_t>& region) {
-    return computeEdgeWeights(graph, defaults, region).distance ==
-           computeEdgeWeights(graph, raw, region).distance;
+    const EdgeWeights weights = computeEdgeWeights(graph, defaults, region);
+    EXPECT_FALSE(computeEdgeWeights(graph, raw, region).normals_filtered);
+    // The flag says what happened: set exactly when the filter changed something.
+    const bool unchanged = weights.distance == computeEdgeWeights(graph, raw, region).distance;
+    EXPECT_EQ(weights.normals_filtered, !unchanged);
+    return unchanged;
   };
 
   MeshArrays folded = testing::grid(40, 40);
@@ -141,6 +145,8 @@ TEST(EdgeWeights, NormalsAreFilteredOnTerracedSurfacesOnly) {
   const EdgeWeights filtered = computeEdgeWeights(steps, defaults, {});
   const EdgeWeights unfiltered = computeEdgeWeights(steps, raw, {});
   EXPECT_LT(filtered.mean_angular, 0.5 * unfiltered.mean_angular);
+  EXPECT_TRUE(filtered.normals_filtered);
+  EXPECT_FALSE(unfiltered.normals_filtered);
   // 63 nodes: no pass at all.
   std::vector<std::uint8_t> small(steps.numNodes(), 0);
   for (int i = 0; i < 63; ++i) small[i] = 1;

@@ -4,8 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <string>
+#include <utility>
 
 #include "grabcut3d/data_term.h"
+#include "grabcut3d/error.h"
 #include "grabcut3d/mesh_graph.h"
 #include "grabcut3d/segmentation.h"
 #include "random_graphs.h"
@@ -123,6 +126,31 @@ TEST(Segmentation, IsDeterministic) {
   const SegmentationResult b = GrabCutSolver(graph, parameters).segment(foreground);
   EXPECT_EQ(a.labels, b.labels);
   EXPECT_EQ(a.iterations, b.iterations);
+}
+
+TEST(Segmentation, InvalidParametersAreNamed) {
+  std::mt19937 random(5);
+  auto graph = std::make_shared<SurfaceGraph>(testing::randomGraph(20, 3.0, random));
+  const std::pair<const char*, void (*)(Parameters&)> bad[] = {
+      {"sigma_u", [](Parameters& p) { p.sigma_u = 0.0; }},
+      {"filtered_sigma_u_factor", [](Parameters& p) { p.filtered_sigma_u_factor = -1.0; }},
+      {"filtered_sigma_u_factor",
+       [](Parameters& p) { p.filtered_sigma_u_factor = std::numeric_limits<double>::infinity(); }},
+      {"normal_filter_iterations", [](Parameters& p) { p.normal_filter_iterations = -1; }},
+      {"box_edge_min_span", [](Parameters& p) { p.box_edge_min_span = 0.0; }},
+      {"max_iterations", [](Parameters& p) { p.max_iterations = 0; }}};
+  for (const auto& [name, spoil] : bad) {
+    Parameters parameters;
+    spoil(parameters);
+    try {
+      GrabCutSolver solver(graph, parameters);
+      ADD_FAILURE() << name << ": accepted";
+    } catch (const Error& error) {
+      EXPECT_NE(std::string(error.what()).find(std::string("parameter ") + name), std::string::npos)
+          << error.what();
+    }
+  }
+  EXPECT_NO_THROW(GrabCutSolver(graph, Parameters{}));
 }
 
 }  // namespace

@@ -67,6 +67,8 @@ DataTerm computeDataTerm(const SurfaceGraph& graph, const EdgeWeights& weights,
     }
   }
   term.mean_path_distance = count > 0 ? sum / double(count) : 0.0;
+  const double sigma_u =
+      parameters.sigma_u * (weights.normals_filtered ? parameters.filtered_sigma_u_factor : 1.0);
   for (std::int32_t i = 0; i < n; ++i) {
     if (!foreground[i]) continue;
     const double g = term.path_distance[i];
@@ -74,7 +76,7 @@ DataTerm computeDataTerm(const SurfaceGraph& graph, const EdgeWeights& weights,
     const double normalised = g == kInfinity
                                   ? kInfinity
                                   : (term.mean_path_distance > 0 ? g / term.mean_path_distance : 0);
-    term.background_cost[i] = 1.0 - std::exp(-normalised / parameters.sigma_u);
+    term.background_cost[i] = 1.0 - std::exp(-normalised / sigma_u);
   }
   return term;
 }

@@ -77,6 +77,7 @@ EdgeWeights computeEdgeWeights(const SurfaceGraph& graph, const Parameters& para
   std::vector<Eigen::Vector3d> filtered;
   if (passes > 0 && isTerraced(graph, region, parameters.normal_filter_sigma))
     filtered = filteredNormals(graph, passes, parameters.normal_filter_sigma, region);
+  weights.normals_filtered = !filtered.empty();
   const std::vector<Eigen::Vector3d>& normals = filtered.empty() ? graph.normals : filtered;
   for (std::int32_t i = 0; i < n; ++i) {
     for (std::int64_t k = graph.offsets[i]; k < graph.offsets[i + 1]; ++k) {

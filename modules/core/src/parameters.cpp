@@ -22,6 +22,8 @@ void validateParameters(const Parameters& p) {
           "a finite value >= 0");
   require(std::isfinite(p.sigma_v) && p.sigma_v > 0.0, "sigma_v", p.sigma_v, "a finite value > 0");
   require(std::isfinite(p.sigma_u) && p.sigma_u > 0.0, "sigma_u", p.sigma_u, "a finite value > 0");
+  require(std::isfinite(p.filtered_sigma_u_factor) && p.filtered_sigma_u_factor > 0.0,
+          "filtered_sigma_u_factor", p.filtered_sigma_u_factor, "a finite value > 0");
   require(p.hard_background_cost > 0.0, "hard_background_cost", p.hard_background_cost,
           "a value > 0 (infinity for hard constraints)");
   require(std::isfinite(p.hole_bridge_links) && p.hole_bridge_links >= 0.0, "hole_bridge_links",

@@ -14,8 +14,9 @@ struct DataTerm {
   /// g(f): shortest path length (link lengths D) from f through F to the nearest node of B;
   /// 0 on B, +infinity for faces of F that no path joins to B (a part of F with no B around).
   std::vector<double> path_distance;
-  /// U(l = 0) = 1 - exp(-G / sigma_u) with G = g / <g>, for nodes of F; 0 on B (their cost of
-  /// the label 1 is the constant K, kept by the solver).
+  /// U(l = 0) = 1 - exp(-G / sigma_u) with G = g / <g>, for nodes of F (sigma_u times
+  /// Parameters::filtered_sigma_u_factor where EdgeWeights::normals_filtered); 0 on B (their cost
+  /// of the label 1 is the constant K, kept by the solver).
   std::vector<double> background_cost;
   double mean_path_distance = 0.0;  ///< <g>, over the nodes of F with a finite g
   /// The shortest-path forest: per node, the neighbour in F that its shortest path to B goes

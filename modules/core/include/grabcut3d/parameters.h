@@ -36,6 +36,14 @@ struct Parameters {
   /// Data term 1 - exp(-G / sigma_u) with G = g / <g> of mean 1: sigma_u = 1 gives a face at
   /// the mean path distance from the background a cost of 0.63.
   double sigma_u = 1.0;
+  /// sigma_u is multiplied by this where the normal filter ran (a terraced surface: a depth
+  /// camera's, normal_filter_iterations above): the filtered normals make D nearly 0 on flat
+  /// surface and large at creases, so g grows in steps at the creases a path crosses, and a
+  /// softer data term lets the creases, not the distance to the box, decide. 2 was fixed on the
+  /// OSD learn frames (mean IoU 0.967 -> 0.981, jittered boxes 0.931 -> 0.944; flat from 1.5 to
+  /// 3, lost at 4); the generated scenes and PSB, never filtered, keep sigma_u (at 2 they lost
+  /// 0.066 and 0.049: docs/parameters.md). 1 = sigma_u everywhere.
+  double filtered_sigma_u_factor = 2.0;
   /// Cost K of labelling a face outside the box(es) foreground. Infinity (the default) makes
   /// those faces hard background, so they never enter the flow graph; a finite K builds the
   /// graph over every face.
