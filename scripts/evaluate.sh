@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Every figure of docs/evaluation.md: builds grabcut3d and grabcut3d_eval (Release, scripts/build.sh),
 # generates the synthetic scenes, runs the learn-part sweeps, the three suites and the
-# corrective-click protocol into out/. Needs ../shared/datasets (OSD, PSB). About 33 minutes on
+# corrective-click protocol into out/. Needs ../shared/datasets (OSD, PSB). About 42 minutes on
 # the 2-core machine, single thread.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -22,10 +22,8 @@ ln -sf "$root/$D"/osd/test*.pcd data/osd_test/
 # 1. learn-part sweeps: ours (gamma, sigma_u, sigma_v) and the peers' parameters
 "$E" --suite osd --data data/osd_learn --out out/osd_sweep --methods none --sweep --tune-peers
 "$E" --suite synthetic --data data/synthetic --out out/synthetic_sweep --methods none --sweep --tune-peers
-# 2. the comparisons: the peers with their learn-part parameters; grabcut3d_given = ours with
-#    the OSD learn-part optimum (gamma 450, sigma_u 2, sigma_v 1)
-"$E" --suite osd --data $D/osd --out out/osd --jitter --images out/osd/frames \
-  --gamma 450 --sigma-u 2 --sigma-v 1 --lccp-margin 0.1
+# 2. the comparisons: ours with the library defaults, the peers with their learn-part parameters
+"$E" --suite osd --data $D/osd --out out/osd --jitter --images out/osd/frames --lccp-margin 0.1
 "$E" --suite synthetic --data data/synthetic --out out/synthetic --jitter \
   --mincut-sigma 0.02 --lccp-margin 0.1 --lccp-concavity 5
 "$E" --suite psb --data $D/psb --out out/psb \
@@ -40,19 +38,25 @@ done
 # 4. the ablation: ours with each idea beyond the paper off in turn (docs/evaluation.md, "Ablation")
 #    (with LCCP at its learn-part parameters beside them)
 ours=grabcut3d,grabcut3d_paper,grabcut3d_one_iteration,grabcut3d_without_visibility,grabcut3d_without_hole_bridge
-ours=$ours,grabcut3d_without_normal_filter,grabcut3d_without_box_edge,pcl_lccp
+ours=$ours,grabcut3d_without_normal_filter,grabcut3d_without_box_edge,grabcut3d_without_filtered_sigma_u
+ours=$ours,pcl_lccp
 "$E" --suite osd --data $D/osd --out out/osd_ablation --ablation --jitter --methods $ours,grabcut3d_colour \
   --lccp-margin 0.1
 "$E" --suite synthetic --data data/synthetic --out out/synthetic_ablation --ablation --jitter --methods $ours \
   --lccp-margin 0.1 --lccp-concavity 5
 "$E" --suite psb --data $D/psb --out out/psb_ablation --ablation --methods $ours
-# 5. the box-edge prior's flood threshold and the normal filter's passes on the OSD learn frames
+# 5. the box-edge prior's flood threshold, the normal filter's passes and sigma_u's factor on
+#    filtered surfaces, on the OSD learn frames
 for t in 1 1.5 2 2.5 3; do
   "$E" --suite osd --data data/osd_learn --out out/osd_box_edge_$t --methods grabcut3d_given --box-edge $t
 done
 for n in 0 8 16 32 64; do
   "$E" --suite osd --data data/osd_learn --out out/osd_normal_filter_$n --methods grabcut3d_given \
     --normal-filter $n --box-edge 0
+done
+for f in 1 1.5 2 3 4; do
+  "$E" --suite osd --data data/osd_learn --out out/osd_filtered_sigma_u_$f --methods grabcut3d_given \
+    --filtered-sigma-u $f --jitter
 done
 # 6. corrective clicks: the simulated user (5 clicks) with the defaults, then the ablation
 "$E" --suite osd --data $D/osd --out out/osd_clicks --methods none --clicks 5
