@@ -70,7 +70,7 @@ done
   --click-radius 3 --click-crease 2
 "$E" --suite synthetic --data data/synthetic --out out/synthetic_clicks_r3_crease2 --methods none \
   --clicks 5 --click-radius 3 --click-crease 2
-for b in 0 2; do
+for b in 1 2; do
   "$E" --suite osd --data $D/osd --out out/osd_clicks_reach$b --methods none --clicks 5 \
     --click-background-reach $b
   "$E" --suite synthetic --data data/synthetic --out out/synthetic_clicks_reach$b --methods none \

@@ -101,10 +101,12 @@ struct Parameters {
   /// a constraint on its disc: a face of F at shortest path c (link lengths D, through F and the
   /// background discs) from a background-clicked disc costs exp(-c / (reach * <g>)) to call
   /// object (<g>: the data term's mean path length), so one click can clear a wide region that
-  /// the smoothness ties to the object. 0: the constraints alone. 1 was fixed on the learn
-  /// parts (docs/evaluation.md: 2 clears the Kinect frames faster and wrecks the generated
-  /// scenes, whose clean surfaces have short links).
-  double click_background_reach = 1.0;
+  /// the smoothness ties to the object. 0 (the default): the constraints alone. 1 paid before
+  /// the normal filter; with it, the links of a Kinect frame's flat surfaces are short in D and
+  /// the evidence of one click spreads over the whole object: on the OSD learn frames, after 5
+  /// clicks, 0.986 at 0 against 0.895 at 1 and 0.599 at 2 (one click could take an object from
+  /// 0.99 to 0); the generated scenes tie (0.993 / 0.994; docs/evaluation.md).
+  double click_background_reach = 0.0;
 };
 
 /// Throws grabcut3d::Error naming the first parameter out of its range.
