@@ -258,7 +258,6 @@ int main(int argc, char** argv) try {
       po::value(&click_parameters.click_background_reach)
           ->default_value(click_parameters.click_background_reach),
       "with --clicks: the reach of a background click's evidence (0: constraints only)")(
-
       "mincut-radius",
       po::value(&learned.mincut.radius_factor)->default_value(learned.mincut.radius_factor),
       "pcl_mincut radius factor")(

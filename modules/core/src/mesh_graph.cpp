@@ -292,7 +292,6 @@ SurfaceGraph buildFaceGraph(const MeshArrays& mesh, const std::vector<std::int32
   // Orientation: propagate a flip bit across manifold edges (flip differs where the windings
   // agree), one breadth-first walk per component over the CSR of the manifold edges.
   std::vector<std::int8_t> flip(num_faces, -1);
-  std::vector<std::int32_t> queue;
   std::vector<std::int32_t> component_faces;
   for (std::int32_t seed = 0; seed < num_faces; ++seed) {
     if (flip[seed] >= 0) continue;
