@@ -45,14 +45,9 @@ TEST(MeshGraph, TetrahedronIsClosedAndSymmetric) {
 
 TEST(MeshGraph, CountsEachSeparatePieceAsAComponent) {
   // Two tetrahedra apart and a grid beside them: three pieces, no link between them.
-  MeshArrays mesh = testing::withMovedCopy(testing::tetrahedron(), {10.0f, 0.0f, 0.0f});
-  const MeshArrays flat = testing::grid(2, 1);
-  const auto first = static_cast<std::int32_t>(mesh.points.size());
-  for (const Eigen::Vector3f& p : flat.points) mesh.points.push_back(p + Eigen::Vector3f(0, 10, 0));
-  for (std::int64_t f = 0; f < flat.numFaces(); ++f)
-    mesh.addFace({first + flat.face_vertices[flat.face_offsets[f]],
-                  first + flat.face_vertices[flat.face_offsets[f] + 1],
-                  first + flat.face_vertices[flat.face_offsets[f] + 2]});
+  const MeshArrays mesh =
+      testing::withAppended(testing::withMovedCopy(testing::tetrahedron(), {10.0f, 0.0f, 0.0f}),
+                            testing::grid(2, 1), {0.0f, 10.0f, 0.0f});
   MeshTopologyReport report;
   const SurfaceGraph graph = buildFaceGraph(mesh, &report);
   checkSurfaceGraph(graph);

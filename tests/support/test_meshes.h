@@ -35,18 +35,25 @@ inline MeshArrays grid(int nx, int ny) {
   return mesh;
 }
 
+/// `mesh` with `other` moved by `offset` after it, as one mesh (other's faces follow mesh's,
+/// in their order).
+inline MeshArrays withAppended(const MeshArrays& mesh, const MeshArrays& other,
+                               const Eigen::Vector3f& offset) {
+  MeshArrays both = mesh;
+  const auto first = static_cast<std::int32_t>(both.points.size());
+  for (const Eigen::Vector3f& p : other.points) both.points.push_back(p + offset);
+  for (std::int64_t f = 0; f < other.numFaces(); ++f) {
+    for (std::int64_t k = other.face_offsets[f]; k < other.face_offsets[f + 1]; ++k)
+      both.face_vertices.push_back(first + other.face_vertices[k]);
+    both.face_offsets.push_back(static_cast<std::int64_t>(both.face_vertices.size()));
+  }
+  return both;
+}
+
 /// `mesh` and a copy of it moved by `offset`, as one mesh (the copy's faces follow the
 /// original's, same order).
 inline MeshArrays withMovedCopy(const MeshArrays& mesh, const Eigen::Vector3f& offset) {
-  MeshArrays two = mesh;
-  const auto first = static_cast<std::int32_t>(two.points.size());
-  for (const Eigen::Vector3f& p : mesh.points) two.points.push_back(p + offset);
-  for (std::int64_t f = 0; f < mesh.numFaces(); ++f) {
-    for (std::int64_t k = mesh.face_offsets[f]; k < mesh.face_offsets[f + 1]; ++k)
-      two.face_vertices.push_back(first + mesh.face_vertices[k]);
-    two.face_offsets.push_back(static_cast<std::int64_t>(two.face_vertices.size()));
-  }
-  return two;
+  return withAppended(mesh, mesh, offset);
 }
 
 /// Two triangles hinged on the edge (0,0,0)-(0,1,0), each leaning at `angle` radians from the
