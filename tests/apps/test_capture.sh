@@ -60,7 +60,7 @@ generated)
   cmp -s "$work/file/frame_0.labels.txt" "$work/one/frame_2.labels.txt" &&
     fail "frame 3 and frame 2 gave the same labels"
   "$cli" capture --help | grep -q -- "--all" || fail "capture --help does not describe --all"
-  # The same frames as an OpenNI2 recording, played through PCL's OpenNI2Grabber.
+  # The same frames as an OpenNI2 recording, read by OpenNI2's OniFile driver.
   [ -s "$frames/capture.oni" ] || fail "generate --oni wrote no capture.oni"
   run "$cli" capture --input "$frames/capture.oni" --rect "$rect" --all --output "$work/oni"
   for n in 0 1 2 3 4; do

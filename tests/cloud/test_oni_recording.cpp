@@ -1,6 +1,6 @@
 // OpenNI2 recordings: frames written by writeOniRecording play back through OpenNI2's OniFile
-// driver and pcl::io::OpenNI2Grabber (playOpenNI2) as the organized clouds they came from; a
-// live source without a device is a clear error.
+// driver (playOpenNI2) as the organized clouds they came from, every time and to the frame a
+// caller stops at; a live source without a device is a clear error.
 
 #include <cmath>
 #include <cstdio>
@@ -16,29 +16,40 @@
 namespace grabcut3d {
 namespace {
 
-TEST(OniRecording, GeneratedFramesPlayBackThroughTheOpenNI2Grabber) {
-  SyntheticSceneSpec spec;
-  spec.target_faces = 20000;
-  spec.num_objects = 2;
-  spec.seed = 3;
-  const SyntheticScene scene = generateSyntheticScene(spec);
-  const SyntheticObject& object = scene.objects.front();
+/// `count` rendered frames of a generated scene turning about its first object, written as a
+/// recording to a temporary file (removed with the struct).
+struct Recording {
   std::vector<SyntheticFrame> rendered;
-  std::vector<DepthColourFrame> frames;
-  for (int k = 0; k < 3; ++k) {
-    rendered.push_back(renderSyntheticFrame(
-        scene, orbitCamera(object.loose_box.camera, object.centre, 0.1 * k), 1.0, 5 + k));
-    DepthColourFrame& frame = frames.emplace_back();
-    frame.width = 640, frame.height = 480;
-    frame.depth_mm = rendered.back().depth_mm;
-    for (const auto& rgb : rendered.back().rgb)
-      frame.rgb.insert(frame.rgb.end(), rgb.begin(), rgb.end());
+  std::string path;
+  explicit Recording(int count) {
+    SyntheticSceneSpec spec;
+    spec.target_faces = 20000;
+    spec.num_objects = 2;
+    spec.seed = 3;
+    const SyntheticScene scene = generateSyntheticScene(spec);
+    const SyntheticObject& object = scene.objects.front();
+    std::vector<DepthColourFrame> frames;
+    for (int k = 0; k < count; ++k) {
+      rendered.push_back(renderSyntheticFrame(
+          scene, orbitCamera(object.loose_box.camera, object.centre, 0.1 * k), 1.0, 5 + k));
+      DepthColourFrame& frame = frames.emplace_back();
+      frame.width = 640, frame.height = 480;
+      frame.depth_mm = rendered.back().depth_mm;
+      for (const auto& rgb : rendered.back().rgb)
+        frame.rgb.insert(frame.rgb.end(), rgb.begin(), rgb.end());
+    }
+    path = (std::filesystem::temp_directory_path() /
+            ("grabcut3d_test_" + std::to_string(::getpid()) + ".oni"))
+               .string();
+    writeOniRecording(path, frames, kinectCamera());
   }
-  const std::string path = (std::filesystem::temp_directory_path() /
-                            ("grabcut3d_test_" + std::to_string(::getpid()) + ".oni"))
-                               .string();
-  writeOniRecording(path, frames, kinectCamera());
+  ~Recording() { std::remove(path.c_str()); }
+};
 
+TEST(OniRecording, GeneratedFramesPlayBackThroughOpenNI2) {
+  const Recording recording(3);
+  const std::vector<SyntheticFrame>& rendered = recording.rendered;
+  const std::string& path = recording.path;
   std::vector<std::size_t> seen;
   playOpenNI2(path, [&](std::size_t k, const pcl::PointCloud<pcl::PointXYZRGBA>& cloud,
                         const PinholeCamera& camera) {
@@ -47,7 +58,7 @@ TEST(OniRecording, GeneratedFramesPlayBackThroughTheOpenNI2Grabber) {
     EXPECT_EQ(camera.cx, 319.5);
     EXPECT_EQ(cloud.width, 640u);
     EXPECT_EQ(cloud.height, 480u);
-    if (k >= frames.size() || cloud.size() != 640u * 480u) return false;
+    if (k >= rendered.size() || cloud.size() != 640u * 480u) return false;
     // The cloud of frame k is frame k: depth to the millimetre, PCL's back-projection with the
     // focal length of the recorded field of view (525), and the colours.
     const pcl::PointCloud<pcl::PointXYZRGBA> expected = syntheticFrameCloud(rendered[k]);
@@ -64,8 +75,35 @@ TEST(OniRecording, GeneratedFramesPlayBackThroughTheOpenNI2Grabber) {
     EXPECT_EQ(wrong, 0u) << "frame " << k;
     return true;
   });
-  std::remove(path.c_str());
   EXPECT_EQ(seen, (std::vector<std::size_t>{0, 1, 2}));
+}
+
+// Played again and again in one process, stopped at a different frame each time: the frames are
+// the same every time, in order, and none comes after the caller stops.
+TEST(OniRecording, PlaysTheSameFramesEveryTimeAndStopsWhereTheCallerStops) {
+  const Recording recording(4);
+  std::vector<double> depth_sums(4, -1.0);
+  for (std::size_t play = 0; play < 8; ++play) {
+    const std::size_t last = play % 4;
+    std::vector<std::size_t> seen;
+    playOpenNI2(recording.path, [&](std::size_t k, const pcl::PointCloud<pcl::PointXYZRGBA>& cloud,
+                                    const PinholeCamera&) {
+      seen.push_back(k);
+      double sum = 0;
+      for (const auto& p : cloud)
+        if (std::isfinite(p.z)) sum += p.z + p.r;
+      if (k < depth_sums.size()) {
+        if (depth_sums[k] < 0) depth_sums[k] = sum;
+        EXPECT_EQ(sum, depth_sums[k]) << "play " << play << ", frame " << k;
+      }
+      return k < last;
+    });
+    std::vector<std::size_t> expected(last + 1);
+    for (std::size_t k = 0; k <= last; ++k) expected[k] = k;
+    EXPECT_EQ(seen, expected) << "play " << play;
+  }
+  // Consecutive frames differ (the camera turns), so equal sums are the same frame.
+  EXPECT_NE(depth_sums[0], depth_sums[1]);
 }
 
 TEST(OniRecording, MissingRecordingsAndAbsentDevicesAreClearErrors) {

@@ -1,17 +1,19 @@
 #include "grabcut3d/oni_recording.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
 #include <cstring>
-#include <deque>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <memory>
 #include <mutex>
 
+#include <OpenNI.h>
 #include <pcl/common/io.h>
 #include <pcl/io/openni2/openni2_device_manager.h>
 #include <pcl/io/openni2_grabber.h>
@@ -50,13 +52,13 @@ class Record {
       : type_(type), node_(node), undo_(undo) {}
   template <typename T>
   Record& put(const T& value) {
-    const auto* bytes = reinterpret_cast<const char*>(&value);
-    fields_.insert(fields_.end(), bytes, bytes + sizeof(T));
-    return *this;
+    return putBytes(&value, sizeof(T));
   }
   Record& putBytes(const void* data, std::size_t size) {
-    const auto* bytes = static_cast<const char*>(data);
-    fields_.insert(fields_.end(), bytes, bytes + size);
+    // resize + memcpy, not insert: GCC 12 warns falsely (-Wnonnull) on vector<char>::insert.
+    const std::size_t at = fields_.size();
+    fields_.resize(at + size);
+    std::memcpy(fields_.data() + at, data, size);
     return *this;
   }
   /// A string field: its size with the terminating 0, then the characters and the 0.
@@ -223,57 +225,246 @@ void writeOniRecording(const std::string& path, const std::vector<DepthColourFra
   });
 }
 
-void playOpenNI2(const std::string& source, const OpenNI2FrameCallback& each) {
-  using Cloud = pcl::PointCloud<pcl::PointXYZRGBA>;
-  const std::string name = source.empty() ? "openni2:" : source;
-  const bool file = !source.empty() && std::filesystem::exists(source);
-  if (!file && source.size() > 4 && source.substr(source.size() - 4) == ".oni")
-    requireReadableFile(source);  // a recording that is not there: say so, not "no device"
-  if (!file) {
-    // Recordings played earlier in the process stay in OpenNI's device list: only the others
-    // are devices.
-    std::size_t devices = 0;
-    const auto uris =
-        pcl::io::openni2::OpenNI2DeviceManager::getInstance()->getConnectedDeviceURIs();
-    for (const std::string& uri : *uris)
-      devices += uri.size() < 4 || uri.substr(uri.size() - 4) != ".oni";
-    if (devices == 0)
-      throw Error(name + ": no OpenNI2 device is attached (connect a Kinect-class sensor, or " +
-                  "give an .oni recording)");
+namespace {
+
+using Cloud = pcl::PointCloud<pcl::PointXYZRGBA>;
+
+Error noDevice(const std::string& name) {
+  return Error(name + ": no OpenNI2 device is attached (connect a Kinect-class sensor, or give " +
+               "an .oni recording)");
+}
+
+/// OpenNI's last error, without the tabs and line ends it wraps it in.
+std::string openniError() {
+  std::string text = openni::OpenNI::getExtendedError();
+  std::replace(text.begin(), text.end(), '\t', ' ');
+  std::replace(text.begin(), text.end(), '\n', ' ');
+  const auto first = text.find_first_not_of(' '), last = text.find_last_not_of(' ');
+  return first == std::string::npos ? "no reason given" : text.substr(first, last - first + 1);
+}
+
+/// The camera PCL's OpenNI2 grabber back-projects with: one focal length for both axes and the
+/// principal point at the image centre.
+PinholeCamera depthCamera(int width, int height, double focal_length) {
+  PinholeCamera camera;
+  camera.width = width, camera.height = height;
+  camera.fx = camera.fy = focal_length;
+  camera.cx = (width - 1) / 2.0, camera.cy = (height - 1) / 2.0;
+  return camera;
+}
+
+/// Colours the points from RGB888 `rgb` (one triple per point), or black where it is empty.
+void paint(Cloud& cloud, const std::vector<unsigned char>& rgb) {
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    auto& p = cloud[i];
+    p.a = 255;
+    p.r = rgb.empty() ? 0 : rgb[3 * i], p.g = rgb.empty() ? 0 : rgb[3 * i + 1];
+    p.b = rgb.empty() ? 0 : rgb[3 * i + 2];
   }
+}
+
+/// An organized cloud from depth in units of `metres_per_unit` (0: no return) and RGB888 colours
+/// (black where `rgb` is empty), with the arithmetic of pcl::io::OpenNI2Grabber's conversion so
+/// that the points are the ones the grabber gives.
+Cloud organizedCloud(const std::uint16_t* depth, const std::vector<unsigned char>& rgb,
+                     float metres_per_unit, const PinholeCamera& camera) {
+  Cloud cloud(std::uint32_t(camera.width), std::uint32_t(camera.height));
+  cloud.is_dense = false;
+  const float inverse_focal = 1.0f / float(camera.fx);
+  const float cx = float(camera.cx), cy = float(camera.cy);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (int v = 0, i = 0; v < camera.height; ++v) {
+    for (int u = 0; u < camera.width; ++u, ++i) {
+      auto& p = cloud[std::size_t(i)];
+      if (depth[i] == 0) {
+        p.x = p.y = p.z = nan;
+      } else {
+        p.z = float(depth[i]) * metres_per_unit;
+        p.x = (float(u) - cx) * p.z * inverse_focal;
+        p.y = (float(v) - cy) * p.z * inverse_focal;
+      }
+    }
+  }
+  paint(cloud, rgb);
+  return cloud;
+}
+
+/// A recording, read with OpenNI2 itself in the OniFile driver's manual playback mode: the player
+/// reads the next record only when asked, so every frame is read once, in order, as fast as the
+/// caller takes them, and nothing is read while the caller works. PCL's grabber plays a
+/// recording in real time and in a loop on the driver's threads; the loop rewrites the stream
+/// properties unlocked on every pass, and reads of them from other threads (the grabber reads
+/// the focal length for each frame) race with it: helgrind shows the races, and a CI run
+/// crashed on the second frame of a recording.
+void playRecording(const std::string& path, const OpenNI2FrameCallback& each) {
+  if (openni::OpenNI::initialize() != openni::STATUS_OK)
+    throw Error(path + ": OpenNI2 cannot start: " + openniError());
+  struct Playback {
+    openni::Device device;
+    openni::VideoStream depth, colour;
+    ~Playback() {
+      depth.stop(), colour.stop();
+      depth.destroy(), colour.destroy();
+      device.close();
+    }
+  } playback;
+  if (playback.device.open(path.c_str()) != openni::STATUS_OK)
+    throw Error(path + ": OpenNI2 cannot open it: " + openniError());
+  openni::PlaybackControl* control = playback.device.getPlaybackControl();
+  if (control == nullptr) throw Error(path + ": OpenNI2 opened it, but not as a recording");
+  control->setRepeatEnabled(false);
+  control->setSpeed(-1.0f);  // manual: one record per request
+  openni::VideoStream &depth = playback.depth, &colour = playback.colour;
+  if (!playback.device.hasSensor(openni::SENSOR_DEPTH) ||
+      depth.create(playback.device, openni::SENSOR_DEPTH) != openni::STATUS_OK)
+    throw Error(path + ": the recording has no depth stream");
+  const openni::VideoMode mode = depth.getVideoMode();
+  const int width = mode.getResolutionX(), height = mode.getResolutionY();
+  float metres_per_unit = 0.001f;
+  if (mode.getPixelFormat() == openni::PIXEL_FORMAT_DEPTH_100_UM)
+    metres_per_unit = 0.0001f;
+  else if (mode.getPixelFormat() != openni::PIXEL_FORMAT_DEPTH_1_MM)
+    throw Error(path + ": depth pixel format " + std::to_string(int(mode.getPixelFormat())) +
+                "; expected depth in 1 mm or 100 um steps");
+  // PCL's OpenNI2Device::getDepthFocalLength, in its float arithmetic.
+  const float focal_length =
+      float(width) / (2.0f * std::tan(depth.getHorizontalFieldOfView() / 2.0f));
+  if (width <= 0 || height <= 0 || !std::isfinite(focal_length) || focal_length <= 0)
+    throw Error(path + ": the depth stream has no usable size or field of view (" +
+                std::to_string(width) + " x " + std::to_string(height) + ")");
+  const PinholeCamera camera = depthCamera(width, height, focal_length);
+  const int depth_frames = control->getNumberOfFrames(depth);
+  // Colour only where it matches the depth pixel for pixel (a registered recording).
+  bool has_colour = playback.device.hasSensor(openni::SENSOR_COLOR) &&
+                    colour.create(playback.device, openni::SENSOR_COLOR) == openni::STATUS_OK;
+  if (has_colour) {
+    const openni::VideoMode colour_mode = colour.getVideoMode();
+    has_colour = colour_mode.getResolutionX() == width && colour_mode.getResolutionY() == height &&
+                 colour_mode.getPixelFormat() == openni::PIXEL_FORMAT_RGB888;
+    if (!has_colour) {
+      std::cerr << path << ": the colour stream (" << colour_mode.getResolutionX() << " x "
+                << colour_mode.getResolutionY() << ") is not RGB888 at the depth's " << width
+                << " x " << height << ": the points are black\n";
+      colour.destroy();
+    }
+  }
+  const int colour_frames = has_colour ? control->getNumberOfFrames(colour) : 0;
+  if (depth.start() != openni::STATUS_OK || (has_colour && colour.start() != openni::STATUS_OK))
+    throw Error(path + ": OpenNI2 cannot play it: " + openniError());
+
+  // Records come in time order, depth and colour interleaved. A depth frame is handed out with
+  // the colour frame nearest in time: it waits for the first colour frame at or after it, or for
+  // the next depth frame, or for the end.
+  struct ColourFrame {
+    std::vector<unsigned char> rgb;
+    std::uint64_t timestamp = 0;
+  } last_colour;
+  std::vector<std::uint16_t> pending_depth;
+  std::uint64_t pending_time = 0;
+  bool pending = false;
+  int depth_read = 0, colour_read = 0;
+  std::size_t handed = 0;
+  bool wanted = true;
+  auto distance = [](std::uint64_t a, std::uint64_t b) { return a > b ? a - b : b - a; };
+  auto hand = [&](const std::vector<unsigned char>& rgb) {
+    Cloud cloud = organizedCloud(pending_depth.data(), rgb, metres_per_unit, camera);
+    cloud.header.seq = std::uint32_t(handed);
+    cloud.header.stamp = pending_time;
+    pending = false;
+    wanted = each(handed++, cloud, camera);
+  };
+  auto frameError = [&](const char* stream, int index, const std::string& what) {
+    return Error(path + ": " + stream + " frame " + std::to_string(index) + ": " + what);
+  };
+  openni::VideoStream* streams[2] = {&depth, &colour};
+  while (wanted && (depth_read < depth_frames || pending)) {
+    if (pending && colour_read >= colour_frames) {
+      hand(last_colour.rgb);  // no colour frame is left to come
+      continue;
+    }
+    int ready = -1;
+    if (openni::OpenNI::waitForAnyStream(streams, has_colour ? 2 : 1, &ready, 5000) !=
+        openni::STATUS_OK)
+      break;  // the recording holds fewer frames than it says
+    openni::VideoFrameRef frame;
+    if (streams[ready]->readFrame(&frame) != openni::STATUS_OK || !frame.isValid())
+      throw frameError(ready == 0 ? "depth" : "colour", ready == 0 ? depth_read : colour_read,
+                       "OpenNI2 cannot read it");
+    if (frame.getWidth() != width || frame.getHeight() != height)
+      throw frameError(ready == 0 ? "depth" : "colour", ready == 0 ? depth_read : colour_read,
+                       std::to_string(frame.getWidth()) + " x " +
+                           std::to_string(frame.getHeight()) + ", not the stream's " +
+                           std::to_string(width) + " x " + std::to_string(height));
+    const auto* bytes = static_cast<const unsigned char*>(frame.getData());
+    const int pixel_bytes = ready == 0 ? 2 : 3;
+    if (frame.getStrideInBytes() < pixel_bytes * width ||
+        frame.getDataSize() < frame.getStrideInBytes() * (height - 1) + pixel_bytes * width)
+      throw frameError(ready == 0 ? "depth" : "colour", ready == 0 ? depth_read : colour_read,
+                       "its data is shorter than its size says");
+    std::vector<unsigned char> rows(std::size_t(pixel_bytes) * width * height);
+    for (int v = 0; v < height; ++v)
+      std::memcpy(rows.data() + std::size_t(pixel_bytes) * width * v,
+                  bytes + std::size_t(frame.getStrideInBytes()) * v,
+                  std::size_t(pixel_bytes) * width);
+    if (ready == 0) {
+      ++depth_read;
+      if (pending) hand(last_colour.rgb);  // no colour frame came between the two
+      if (!wanted) break;
+      pending_depth.resize(std::size_t(width) * height);
+      std::memcpy(pending_depth.data(), rows.data(), rows.size());
+      pending_time = frame.getTimestamp(), pending = true;
+    } else {
+      ++colour_read;
+      ColourFrame arrived{std::move(rows), frame.getTimestamp()};
+      if (pending && arrived.timestamp >= pending_time) {
+        const bool earlier_nearer =
+            !last_colour.rgb.empty() && distance(last_colour.timestamp, pending_time) <
+                                            distance(arrived.timestamp, pending_time);
+        hand(earlier_nearer ? last_colour.rgb : arrived.rgb);
+      }
+      last_colour = std::move(arrived);
+    }
+  }
+  if (wanted && pending) hand(last_colour.rgb);
+  if (wanted && handed < std::size_t(depth_frames))
+    std::cerr << path << ": OpenNI2 delivered " << handed << " of " << depth_frames << " frames\n";
+  if (handed == 0) throw Error(path + ": OpenNI2 delivered no frame");
+}
+
+/// A live device through pcl::io::OpenNI2Grabber: its threads hand the newest frames over, at
+/// most kAhead waiting, while the caller works on one.
+void playDevice(const std::string& source, const OpenNI2FrameCallback& each) {
+  const std::string name = source.empty() ? "openni2:" : source;
+  // Recordings played earlier in the process stay in OpenNI's device list: only the others are
+  // devices.
+  std::size_t devices = 0;
+  const auto uris = pcl::io::openni2::OpenNI2DeviceManager::getInstance()->getConnectedDeviceURIs();
+  for (const std::string& uri : *uris)
+    devices += uri.size() < 4 || uri.substr(uri.size() - 4) != ".oni";
+  if (devices == 0) throw noDevice(name);
   // What the grabber's threads hand over. The callbacks share it, so a callback still under way
-  // when playOpenNI2 returns finds it alive.
+  // when playDevice returns finds it alive.
   struct Handover {
     std::mutex mutex;
     std::condition_variable arrived;
     std::map<std::uint32_t, pcl::PointCloud<pcl::PointXYZ>::Ptr> depths;
     std::map<std::uint32_t, std::vector<unsigned char>> colours;
-    std::uint32_t next = 0;
     bool open = true;  // false once the frames are no longer wanted
-    bool file = false;
-    // A recording is played in a loop by the OniFile driver and may skip a frame on a pass, so
-    // frames are kept by id, at most kAhead ahead of the next one to hand out; a frame missed
-    // or dropped comes again on the next pass. Live frames are handed out as they come.
-    bool wanted(std::uint32_t id, std::size_t held) const {
-      constexpr std::uint32_t kAhead = 16;
-      return open && (file ? id >= next && id < next + kAhead : held < kAhead);
+    bool wanted(std::size_t held) const {
+      constexpr std::size_t kAhead = 16;
+      return open && held < kAhead;
     }
   };
   auto handover = std::make_shared<Handover>();
-  handover->file = file;
-  handover->next = file ? 1 : 0;  // recorded frame ids run from 1
   // The grabber is stopped at the end but never destroyed: destroying PCL's OpenNI2Grabber
-  // after playing a recording aborts now and then inside OpenNI2Device::shutdown (a double free
-  // in libOpenNI2 while the OniFile player thread runs, about one run in twenty here). A stopped
-  // player idles (it reads nothing while no stream is started); the few kilobytes are kept.
+  // aborts now and then inside OpenNI2Device::shutdown (a double free in libOpenNI2, seen with
+  // recordings, about one run in twenty). A stopped grabber idles; the few kilobytes are kept.
   pcl::io::OpenNI2Grabber* grabber = nullptr;
   try {
     grabber = new pcl::io::OpenNI2Grabber(source);
   } catch (const pcl::IOException& error) {
     const std::string what = error.detailedMessage();
-    if (!file && what.find("No devices connected") != std::string::npos)
-      throw Error(name + ": no OpenNI2 device is attached (connect a Kinect-class sensor, or " +
-                  "give an .oni recording)");
+    if (what.find("No devices connected") != std::string::npos) throw noDevice(name);
     throw Error(name + ": OpenNI2 cannot open it: " + what);
   }
   struct StopAtExit {
@@ -292,30 +483,29 @@ void playOpenNI2(const std::string& source, const OpenNI2FrameCallback& each) {
     }
   } stop_at_exit{grabber, handover};
   const auto device = grabber->getDevice();
-  const std::size_t expected = file ? std::size_t(std::max(0, device->getDepthFrameCount())) : 0;
   const bool colour = device->hasColorSensor();
+  // Read before the streams start, not from this thread while the driver's threads run.
+  const double focal_length = device->getDepthFocalLength();
   // The points from PCL's depth conversion and the colours from the image stream, paired by
-  // frame id (PCL's own RGB-D synchroniser holds the last pair of a recording back for good).
-  // Images are copied at once: their buffers are OpenNI's.
+  // frame id. Images are copied at once: their buffers are OpenNI's.
   using Image = pcl::io::openni2::Image;
   std::function<void(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr&)> on_depth =
       [handover](const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud) {
         std::lock_guard<std::mutex> lock(handover->mutex);
-        const std::uint32_t id = cloud->header.seq;
-        if (!handover->wanted(id, handover->depths.size()) || handover->depths.count(id)) return;
-        handover->depths[id] = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>(*cloud);
+        if (!handover->wanted(handover->depths.size())) return;
+        handover->depths[cloud->header.seq] =
+            std::make_shared<pcl::PointCloud<pcl::PointXYZ>>(*cloud);
         handover->arrived.notify_all();
       };
   std::function<void(const Image::Ptr&)> on_image = [handover](const Image::Ptr& image) {
-    const std::uint32_t id = image->getFrameID();
     {
       std::lock_guard<std::mutex> lock(handover->mutex);
-      if (!handover->wanted(id, handover->colours.size()) || handover->colours.count(id)) return;
+      if (!handover->wanted(handover->colours.size())) return;
     }
     std::vector<unsigned char> rgb(std::size_t(3) * image->getWidth() * image->getHeight());
     image->fillRGB(image->getWidth(), image->getHeight(), rgb.data());
     std::lock_guard<std::mutex> lock(handover->mutex);
-    handover->colours[id] = std::move(rgb);
+    handover->colours[image->getFrameID()] = std::move(rgb);
     handover->arrived.notify_all();
   };
   try {
@@ -325,22 +515,16 @@ void playOpenNI2(const std::string& source, const OpenNI2FrameCallback& each) {
   } catch (const pcl::PCLException& error) {
     throw Error(name + ": OpenNI2 cannot play it: " + error.detailedMessage());
   }
-  // Long enough for a looping recording to come round again.
-  const auto timeout = std::chrono::milliseconds(file ? 5000 + 2 * 1000 * expected / 30 : 30000);
   std::size_t frame = 0;
-  bool timed_out = false;
-  while (!file || frame < expected) {
+  for (;;) {
     pcl::PointCloud<pcl::PointXYZ>::Ptr depth;
     std::vector<unsigned char> rgb;
     {
       Handover& h = *handover;
       std::unique_lock<std::mutex> lock(h.mutex);
-      auto ready = [&] { return file ? h.depths.count(h.next) > 0 : !h.depths.empty(); };
-      if (!h.arrived.wait_for(lock, timeout, ready)) {
-        timed_out = true;  // the stream has ended
-        break;
-      }
-      const auto first = file ? h.depths.find(h.next) : h.depths.begin();
+      if (!h.arrived.wait_for(lock, std::chrono::seconds(30), [&] { return !h.depths.empty(); }))
+        break;  // the device has stopped sending
+      const auto first = h.depths.begin();
       const std::uint32_t id = first->first;
       depth = first->second;
       if (colour)
@@ -348,26 +532,24 @@ void playOpenNI2(const std::string& source, const OpenNI2FrameCallback& each) {
       if (h.colours.count(id)) rgb = std::move(h.colours[id]);
       h.depths.erase(h.depths.begin(), h.depths.upper_bound(id));
       h.colours.erase(h.colours.begin(), h.colours.upper_bound(id));
-      h.next = id + 1;
     }
+    const PinholeCamera camera = depthCamera(int(depth->width), int(depth->height), focal_length);
+    if (rgb.size() != std::size_t(3) * depth->size()) rgb.clear();
     Cloud cloud;
     pcl::copyPointCloud(*depth, cloud);
-    const bool coloured = rgb.size() == std::size_t(3) * cloud.size();
-    for (std::size_t i = 0; i < cloud.size(); ++i) {
-      auto& p = cloud[i];
-      p.a = 255;
-      p.r = coloured ? rgb[3 * i] : 0, p.g = coloured ? rgb[3 * i + 1] : 0;
-      p.b = coloured ? rgb[3 * i + 2] : 0;
-    }
-    PinholeCamera camera;
-    camera.width = int(cloud.width), camera.height = int(cloud.height);
-    camera.fx = camera.fy = device->getDepthFocalLength();
-    camera.cx = (camera.width - 1) / 2.0, camera.cy = (camera.height - 1) / 2.0;
+    paint(cloud, rgb);
     if (!each(frame++, cloud, camera)) break;
   }
-  if (timed_out && file && frame > 0)
-    std::cerr << name << ": OpenNI2 delivered " << frame << " of " << expected << " frames\n";
   if (frame == 0) throw Error(name + ": OpenNI2 delivered no frame");
+}
+
+}  // namespace
+
+void playOpenNI2(const std::string& source, const OpenNI2FrameCallback& each) {
+  if (!source.empty() && std::filesystem::exists(source)) return playRecording(source, each);
+  if (source.size() > 4 && source.substr(source.size() - 4) == ".oni")
+    requireReadableFile(source);  // a recording that is not there: say so, not "no device"
+  playDevice(source, each);
 }
 
 }  // namespace grabcut3d

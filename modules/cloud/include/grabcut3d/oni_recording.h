@@ -22,21 +22,26 @@ struct DepthColourFrame {
 
 /// Writes `frames` as an OpenNI2 recording (.oni, the format of openni::Recorder: a depth node
 /// in ONI_PIXEL_FORMAT_DEPTH_1_MM and an image node in RGB888, both uncompressed, 30 fps,
-/// seek tables included), so that OpenNI2's OniFile driver, and through it
-/// pcl::io::OpenNI2Grabber, plays it back. The fields of view are those of `camera`
-/// (hfov = 2 atan(width / (2 fx))), from which the grabber derives its focal length. All
+/// seek tables included), so that OpenNI2's OniFile driver (and so pcl::io::OpenNI2Grabber and
+/// playOpenNI2) plays it back. The fields of view are those of `camera`
+/// (hfov = 2 atan(width / (2 fx))), from which the players derive their focal length. All
 /// frames share one size. Atomic (writeFileAtomically); throws grabcut3d::Error naming the path.
 void writeOniRecording(const std::string& path, const std::vector<DepthColourFrame>& frames,
                        const PinholeCamera& camera);
 
 /// Plays an .oni recording (`source` a file path) or a live OpenNI2 device (`source` empty:
-/// the first device; or a device URI) through pcl::io::OpenNI2Grabber and hands each organized
-/// XYZRGBA cloud, in the camera's coordinates, to `each` with its frame number (from 0) and the
-/// camera PCL back-projected it with (the device's depth focal length, from its field of view;
-/// principal point at the image centre), until the recording ends or `each` returns false.
-/// Frames are handed out in order and none is dropped (recordings loop in the driver, so a frame
-/// missed on one pass is taken on the next). Throws grabcut3d::Error naming the source when it
-/// cannot be opened ("no OpenNI2 device is attached" for a live source without one).
+/// the first device; or a device URI) and hands each organized XYZRGBA cloud, in the camera's
+/// coordinates, to `each` with its frame number (from 0) and the camera it was back-projected
+/// with (the depth focal length, from the stream's field of view; principal point at the image
+/// centre), until the recording ends or `each` returns false.
+/// - A recording is read with OpenNI2 in the OniFile driver's manual playback mode, once, with
+///   no repeat: every depth frame in order, none dropped, as fast as `each` takes them, with the
+///   colour frame nearest in time (black points where the recording has no colour at the
+///   depth's size). The points are those pcl::io::OpenNI2Grabber computes, bit for bit.
+/// - A live device is played through pcl::io::OpenNI2Grabber: the frames as they come, those
+///   that arrive while `each` works queued up to 16 deep.
+/// Throws grabcut3d::Error naming the source when it cannot be opened ("no OpenNI2 device is
+/// attached" for a live source without one) or a frame is malformed.
 using OpenNI2FrameCallback =
     std::function<bool(std::size_t frame, const pcl::PointCloud<pcl::PointXYZRGBA>& cloud,
                        const PinholeCamera& camera)>;
