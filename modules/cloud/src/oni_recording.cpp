@@ -293,9 +293,9 @@ Cloud organizedCloud(const std::uint16_t* depth, const std::vector<unsigned char
 /// reads the next record only when asked, so every frame is read once, in order, as fast as the
 /// caller takes them, and nothing is read while the caller works. PCL's grabber plays a
 /// recording in real time and in a loop on the driver's threads; the loop rewrites the stream
-/// properties unlocked on every pass, and reads of them from other threads (the grabber reads
-/// the focal length for each frame) race with it: helgrind shows the races, and a CI run
-/// crashed on the second frame of a recording.
+/// properties on every pass, and reads of them from other threads (the grabber reads the focal
+/// length for each frame) do not take the lock the writes hold: helgrind shows the races, and a
+/// CI run crashed on the second frame of a recording.
 void playRecording(const std::string& path, const OpenNI2FrameCallback& each) {
   if (openni::OpenNI::initialize() != openni::STATUS_OK)
     throw Error(path + ": OpenNI2 cannot start: " + openniError());
