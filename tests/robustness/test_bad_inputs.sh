@@ -348,6 +348,12 @@ echo 'not a recording' > junk.oni
 check_capture capture_oni_missing "missing.oni: No such file" --input missing.oni --rect 0,0,3,2
 check_capture capture_oni_not_a_recording "junk.oni: OpenNI2 cannot open it" --input junk.oni \
   --rect 0,0,3,2
+# A real recording cut off halfway: its seek tables, at the end, are gone.
+"$cli" generate --out oni_scene --faces 4000 --objects 1 --seed 1 --frames 2 --oni > /dev/null
+head -c "$(($(stat -c %s oni_scene/frames/capture.oni) / 2))" oni_scene/frames/capture.oni \
+  > truncated.oni
+check_capture capture_oni_truncated "truncated.oni: OpenNI2 cannot open it" --input truncated.oni \
+  --rect 0,0,3,2
 # No depth camera is attached where the tests run.
 check_capture capture_no_device "openni2:: no OpenNI2 device is attached" --input openni2: \
   --rect 0,0,3,2
