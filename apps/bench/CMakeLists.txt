@@ -7,6 +7,7 @@ add_executable(grabcut3d_bench
   baseline.cpp
   flow_compare.cpp
   measure.cpp
+  oni_playback.cpp
   ply_load.cpp
   report.cpp)
 find_package(PCL 1.13 REQUIRED COMPONENTS common io segmentation)
@@ -14,7 +15,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel ChartsCore ViewsContext2D RenderingContextOpenGL2
   RenderingOpenGL2 RenderingFreeType InteractionStyle IOImage)
 target_link_libraries(grabcut3d_bench PRIVATE
-  grabcut3d::core grabcut3d::synthetic ${PCL_LIBRARIES}
+  grabcut3d::core grabcut3d::cloud grabcut3d::synthetic ${PCL_LIBRARIES}
   VTK::CommonCore VTK::CommonDataModel VTK::ChartsCore VTK::ViewsContext2D
   VTK::RenderingContextOpenGL2 VTK::RenderingOpenGL2 VTK::RenderingFreeType
   VTK::InteractionStyle VTK::IOImage grabcut3d_app_common nlohmann_json::nlohmann_json)

@@ -35,6 +35,7 @@
 #include "grabcut3d/mesh_view.h"
 #include "grabcut3d/synthetic_scene.h"
 #include "measure.h"
+#include "oni_playback.h"
 #include "ply_load.h"
 #include "report.h"
 
@@ -222,7 +223,7 @@ std::int64_t countDifferences(const std::vector<std::int32_t>& a,
 
 int main(int argc, char** argv) try {
   std::string sizes_text = "10k,100k,362k,1M,3M,10M", out = "bench_out", input = "vtk";
-  std::string plot_from, ply_load;
+  std::string plot_from, ply_load, oni_playback;
   int repeat = 3, big_repeat = 1, seed = 1;
   std::int64_t small_box_faces = 20000, huge_box_faces = 3000000;
   double big_from = 3e6;
@@ -266,7 +267,10 @@ int main(int argc, char** argv) try {
       "plot-from", po::value(&plot_from), "only draw the plot of an existing bench.json")(
       "ply-load", po::value(&ply_load),
       "only compare pcl::PLYReader with the direct binary PLY reader on files of these sizes "
-      "(e.g. 1M,10M), written to --out and removed afterwards");
+      "(e.g. 1M,10M), written to --out and removed afterwards")(
+      "oni-playback", po::value(&oni_playback),
+      "only compare playOpenNI2 with pcl::io::OpenNI2Grabber reading this .oni recording (e.g. "
+      "one made by grabcut3d generate --frames 30 --oni)");
   if (!apps::parseArguments(options, argc, argv)) return 0;
   if (repeat < 1 || big_repeat < 1) throw Error("--repeat and --big-repeat must be at least 1");
   if (input != "vtk" && input != "pcl") throw Error("--input: vtk or pcl");
@@ -282,6 +286,7 @@ int main(int argc, char** argv) try {
     return ok ? 0 : 1;
   }
 
+  if (!oni_playback.empty()) return benchOniPlayback(oni_playback, repeat, out) ? 0 : 1;
   if (!ply_load.empty()) {
     std::vector<std::pair<std::string, std::int64_t>> load_sizes;
     for (const Size& size : parseSizes(ply_load)) load_sizes.emplace_back(size.label, size.faces);
