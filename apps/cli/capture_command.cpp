@@ -267,9 +267,10 @@ int runCapture(const std::vector<std::string>& arguments) {
     }
   }
   std::cout << "outputs written to " << folder << "\n";
-  if (openNI2Source(input)) {
-    // Every output is written. OpenNI2's teardown at exit, with the OniFile player of the
-    // recording still open, crashes now and then in libOpenNI2: leave without it.
+  if (input.rfind("openni2:", 0) == 0) {
+    // Every output is written. A live device's grabber is stopped but never destroyed
+    // (playOpenNI2): leave without OpenNI2's teardown at exit. A recording's player is closed
+    // before this, and the exit is an ordinary one (160 runs here, none crashed).
     std::cout.flush();
     std::cerr.flush();
     std::_Exit(0);
