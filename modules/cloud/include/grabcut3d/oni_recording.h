@@ -37,7 +37,8 @@ void writeOniRecording(const std::string& path, const std::vector<DepthColourFra
 /// - A recording is read with OpenNI2 in the OniFile driver's manual playback mode, once, with
 ///   no repeat: every depth frame in order, none dropped, as fast as `each` takes them, with the
 ///   colour frame nearest in time (black points where the recording has no colour at the
-///   depth's size). The points are those pcl::io::OpenNI2Grabber computes, bit for bit, about
+///   depth's size). The points of millimetre depth are those pcl::io::OpenNI2Grabber computes,
+///   bit for bit (the grabber reads 100 um depth as millimetres too; here it is scaled), about
 ///   10x sooner on a 30-frame recording (grabcut3d_bench --oni-playback). OpenNI2 shares one
 ///   player per file within a process: not while something else (a grabber, another call) has
 ///   the same recording open, or the frames start where that one's player is.
