@@ -21,7 +21,7 @@ namespace {
 struct Recording {
   std::vector<SyntheticFrame> rendered;
   std::string path;
-  explicit Recording(int count) {
+  explicit Recording(int count, bool colour = true) {
     SyntheticSceneSpec spec;
     spec.target_faces = 20000;
     spec.num_objects = 2;
@@ -36,7 +36,7 @@ struct Recording {
       frame.width = 640, frame.height = 480;
       frame.depth_mm = rendered.back().depth_mm;
       for (const auto& rgb : rendered.back().rgb)
-        frame.rgb.insert(frame.rgb.end(), rgb.begin(), rgb.end());
+        if (colour) frame.rgb.insert(frame.rgb.end(), rgb.begin(), rgb.end());
     }
     path = (std::filesystem::temp_directory_path() /
             ("grabcut3d_test_" + std::to_string(::getpid()) + ".oni"))
@@ -106,6 +106,34 @@ TEST(OniRecording, PlaysTheSameFramesEveryTimeAndStopsWhereTheCallerStops) {
   EXPECT_NE(depth_sums[0], depth_sums[1]);
 }
 
+// A depth-only camera's recording: the same points, black, every frame.
+TEST(OniRecording, DepthOnlyRecordingsPlayWithBlackPoints) {
+  const Recording recording(2, false);
+  std::size_t frames = 0;
+  playOpenNI2(recording.path, [&](std::size_t k, const pcl::PointCloud<pcl::PointXYZRGBA>& cloud,
+                                  const PinholeCamera&) {
+    ++frames;
+    if (k >= recording.rendered.size() || cloud.size() != 640u * 480u) return false;
+    const pcl::PointCloud<pcl::PointXYZRGBA> expected = syntheticFrameCloud(recording.rendered[k]);
+    std::size_t wrong = 0, coloured = 0, valid = 0;
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+      const auto &a = cloud[i], &b = expected[i];
+      coloured += a.r != 0 || a.g != 0 || a.b != 0;
+      if (std::isnan(b.z)) {
+        wrong += !std::isnan(a.z);
+        continue;
+      }
+      ++valid;
+      wrong += !(std::abs(a.z - b.z) < 1e-6 && std::abs(a.x - b.x) < 1e-4);
+    }
+    EXPECT_EQ(wrong, 0u) << "frame " << k;
+    EXPECT_EQ(coloured, 0u) << "frame " << k;
+    EXPECT_GT(valid, cloud.size() / 2) << "frame " << k;
+    return true;
+  });
+  EXPECT_EQ(frames, 2u);
+}
+
 TEST(OniRecording, MissingRecordingsAndAbsentDevicesAreClearErrors) {
   try {
     playOpenNI2("/nonexistent/capture.oni",
@@ -123,6 +151,19 @@ TEST(OniRecording, MissingRecordingsAndAbsentDevicesAreClearErrors) {
         << error.what();
   }
   EXPECT_THROW(writeOniRecording("/tmp/x.oni", {}, kinectCamera()), Error);
+  // Colour on some frames only: which of them is not like frame 0 is named.
+  DepthColourFrame with_colour, without_colour;
+  with_colour.width = without_colour.width = 2, with_colour.height = without_colour.height = 1;
+  with_colour.depth_mm = without_colour.depth_mm = {500, 600};
+  with_colour.rgb = {1, 2, 3, 4, 5, 6};
+  try {
+    writeOniRecording("/tmp/x.oni", {with_colour, without_colour}, kinectCamera(2, 1));
+    FAIL();
+  } catch (const Error& error) {
+    EXPECT_NE(std::string(error.what()).find("frame 1 is not a 2 x 1 depth and RGB frame"),
+              std::string::npos)
+        << error.what();
+  }
 }
 
 }  // namespace

@@ -160,22 +160,25 @@ void writeOniRecording(const std::string& path, const std::vector<DepthColourFra
   if (frames.empty()) throw Error(path + ": no frame to record");
   const int width = frames.front().width, height = frames.front().height;
   const std::size_t pixels = std::size_t(width) * height;
+  const bool colour = !frames.front().rgb.empty();
   for (std::size_t k = 0; k < frames.size(); ++k) {
     if (frames[k].width != width || frames[k].height != height ||
-        frames[k].depth_mm.size() != pixels || frames[k].rgb.size() != 3 * pixels)
+        frames[k].depth_mm.size() != pixels || frames[k].rgb.size() != (colour ? 3 * pixels : 0))
       throw Error(path + ": frame " + std::to_string(k) + " is not a " + std::to_string(width) +
-                  " x " + std::to_string(height) + " depth and RGB frame like frame 0");
+                  " x " + std::to_string(height) + (colour ? " depth and RGB" : " depth-only") +
+                  " frame like frame 0");
   }
   writeFileAtomically(path, [&](const std::string& temporary) {
     std::ofstream out(temporary, std::ios::binary);
-    std::vector<Stream> streams{{1, kNodeDepth}, {2, kNodeImage}};
+    std::vector<Stream> streams{{1, kNodeDepth}};
+    if (colour) streams.emplace_back(2, kNodeImage);
     const std::uint64_t max_timestamp = (frames.size() - 1) * kFrameMicroseconds;
     // File header: "NI10", version 1.0.1.0, max timestamp, max node id.
     out.write("NI10", 4);
     const std::uint8_t version[8] = {1, 0, 1, 0, 0, 0, 0, 0};
     out.write(reinterpret_cast<const char*>(version), 8);
     out.write(reinterpret_cast<const char*>(&max_timestamp), 8);
-    const std::uint32_t max_node = 2;
+    const std::uint32_t max_node = std::uint32_t(streams.size());
     out.write(reinterpret_cast<const char*>(&max_node), 4);
     for (Stream& stream : streams)
       writeStreamHeader(out, stream, width, height, camera, frames.size());

@@ -17,7 +17,7 @@ namespace grabcut3d {
 struct DepthColourFrame {
   int width = 0, height = 0;
   std::vector<std::uint16_t> depth_mm;  ///< width * height
-  std::vector<std::uint8_t> rgb;        ///< 3 * width * height
+  std::vector<std::uint8_t> rgb;        ///< 3 * width * height, or empty (a depth-only camera)
 };
 
 /// Writes `frames` as an OpenNI2 recording (.oni, the format of openni::Recorder: a depth node
@@ -25,7 +25,8 @@ struct DepthColourFrame {
 /// seek tables included), so that OpenNI2's OniFile driver (and so pcl::io::OpenNI2Grabber and
 /// playOpenNI2) plays it back. The fields of view are those of `camera`
 /// (hfov = 2 atan(width / (2 fx))), from which the players derive their focal length. All
-/// frames share one size. Atomic (writeFileAtomically); throws grabcut3d::Error naming the path.
+/// frames share one size, and all have colour (an image node is written) or none has. Atomic
+/// (writeFileAtomically); throws grabcut3d::Error naming the path.
 void writeOniRecording(const std::string& path, const std::vector<DepthColourFrame>& frames,
                        const PinholeCamera& camera);
 
