@@ -15,6 +15,7 @@
 #include "grabcut3d/io.h"
 #include "grabcut3d/oni_recording.h"
 #include "grabcut3d/stopwatch.h"
+#include "report.h"
 
 namespace grabcut3d::bench {
 
@@ -73,14 +74,6 @@ std::vector<double> playWithPclGrabber(const std::string& path, std::size_t fram
   std::lock_guard<std::mutex> lock(shared->mutex);
   for (std::uint32_t id = 1; complete && id <= frames; ++id) sums.push_back(shared->sums[id]);
   return sums;
-}
-
-std::string fixed(double value, int digits) {
-  std::ostringstream text;
-  text.setf(std::ios::fixed);
-  text.precision(digits);
-  text << value;
-  return text.str();
 }
 
 }  // namespace

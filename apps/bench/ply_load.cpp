@@ -15,6 +15,7 @@
 #include "grabcut3d/stopwatch.h"
 #include "grabcut3d/synthetic_scene.h"
 #include "measure.h"
+#include "report.h"
 
 namespace grabcut3d::bench {
 
@@ -34,14 +35,6 @@ bool sameMesh(const pcl::PolygonMesh& a, const pcl::PolygonMesh& b) {
   for (std::size_t f = 0; f < a.polygons.size(); ++f)
     if (a.polygons[f].vertices != b.polygons[f].vertices) return false;
   return true;
-}
-
-std::string fixed(double value, int digits) {
-  std::ostringstream text;
-  text.setf(std::ios::fixed);
-  text.precision(digits);
-  text << value;
-  return text.str();
 }
 
 }  // namespace

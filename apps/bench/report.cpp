@@ -97,6 +97,14 @@ nlohmann::json summaryJson(const Summary& s) {
 
 }  // namespace
 
+std::string fixed(double value, int digits) {
+  std::ostringstream text;
+  text.setf(std::ios::fixed);
+  text.precision(digits);
+  text << value;
+  return text.str();
+}
+
 Summary summarise(std::vector<double> values) {
   Summary s;
   if (values.empty()) return s;

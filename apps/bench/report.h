@@ -39,6 +39,9 @@ struct Summary {
 };
 Summary summarise(std::vector<double> values);
 
+/// `value` with `digits` digits after the point, for the tables.
+std::string fixed(double value, int digits);
+
 /// The stage names in report order: ours and the baseline's, the usual pipeline order first.
 std::vector<std::string> stageNames(const std::vector<CaseRecord>& records);
 
