@@ -7,6 +7,7 @@ grabcut3d_add_module(cloud
     src/cloud_graph.cpp
     src/cloud_io.cpp
     src/frame_camera.cpp
+    src/frame_pairing.cpp
     src/grabcut3d_cloud.cpp
     src/oni_recording.cpp
     src/organized_mesh.cpp

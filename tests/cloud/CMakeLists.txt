@@ -1,6 +1,7 @@
 grabcut3d_add_test(test_cloud
   SOURCES
     test_cloud_graph.cpp
+    test_frame_pairing.cpp
     test_grabcut3d_cloud.cpp
     test_oni_recording.cpp
     test_organized_frames.cpp

@@ -19,6 +19,7 @@
 #include <pcl/io/openni2_grabber.h>
 
 #include "grabcut3d/error.h"
+#include "grabcut3d/frame_pairing.h"
 #include "grabcut3d/io.h"
 
 namespace grabcut3d {
@@ -355,34 +356,29 @@ void playRecording(const std::string& path, const OpenNI2FrameCallback& each) {
   if (depth.start() != openni::STATUS_OK || (has_colour && colour.start() != openni::STATUS_OK))
     throw Error(path + ": OpenNI2 cannot play it: " + openniError());
 
-  // Records come in time order, depth and colour interleaved. A depth frame is handed out with
-  // the colour frame nearest in time: it waits for the first colour frame at or after it, or for
-  // the next depth frame, or for the end.
-  struct ColourFrame {
-    std::vector<unsigned char> rgb;
-    std::uint64_t timestamp = 0;
-  } last_colour;
+  // Records come in time order, depth and colour interleaved: each depth frame goes with the
+  // colour frame nearest in time, so one of each is held.
+  NearestFramePairing pairing;
   std::vector<std::uint16_t> pending_depth;
   std::uint64_t pending_time = 0;
-  bool pending = false;
+  std::vector<unsigned char> last_colour;
   int depth_read = 0, colour_read = 0;
   std::size_t handed = 0;
   bool wanted = true;
-  auto distance = [](std::uint64_t a, std::uint64_t b) { return a > b ? a - b : b - a; };
   auto hand = [&](const std::vector<unsigned char>& rgb) {
     Cloud cloud = organizedCloud(pending_depth.data(), rgb, metres_per_unit, camera);
     cloud.header.seq = std::uint32_t(handed);
     cloud.header.stamp = pending_time;
-    pending = false;
     wanted = each(handed++, cloud, camera);
   };
   auto frameError = [&](const char* stream, int index, const std::string& what) {
     return Error(path + ": " + stream + " frame " + std::to_string(index) + ": " + what);
   };
   openni::VideoStream* streams[2] = {&depth, &colour};
-  while (wanted && (depth_read < depth_frames || pending)) {
-    if (pending && colour_read >= colour_frames) {
-      hand(last_colour.rgb);  // no colour frame is left to come
+  while (wanted && (depth_read < depth_frames || pairing.waiting())) {
+    if (pairing.waiting() && colour_read >= colour_frames) {
+      pairing.end();
+      hand(last_colour);  // no colour frame is left to come
       continue;
     }
     int ready = -1;
@@ -411,24 +407,19 @@ void playRecording(const std::string& path, const OpenNI2FrameCallback& each) {
                   std::size_t(pixel_bytes) * width);
     if (ready == 0) {
       ++depth_read;
-      if (pending) hand(last_colour.rgb);  // no colour frame came between the two
+      if (pairing.primary(frame.getTimestamp())) hand(last_colour);  // none came between
       if (!wanted) break;
       pending_depth.resize(std::size_t(width) * height);
       std::memcpy(pending_depth.data(), rows.data(), rows.size());
-      pending_time = frame.getTimestamp(), pending = true;
+      pending_time = frame.getTimestamp();
     } else {
+      if (const auto paired = pairing.secondary(frame.getTimestamp()))
+        hand(paired->secondary == colour_read ? rows : last_colour);
       ++colour_read;
-      ColourFrame arrived{std::move(rows), frame.getTimestamp()};
-      if (pending && arrived.timestamp >= pending_time) {
-        const bool earlier_nearer =
-            !last_colour.rgb.empty() && distance(last_colour.timestamp, pending_time) <
-                                            distance(arrived.timestamp, pending_time);
-        hand(earlier_nearer ? last_colour.rgb : arrived.rgb);
-      }
-      last_colour = std::move(arrived);
+      last_colour = std::move(rows);
     }
   }
-  if (wanted && pending) hand(last_colour.rgb);
+  if (wanted && pairing.end()) hand(last_colour);
   if (wanted && handed < std::size_t(depth_frames))
     std::cerr << path << ": OpenNI2 delivered " << handed << " of " << depth_frames << " frames\n";
   if (handed == 0) throw Error(path + ": OpenNI2 delivered no frame");
