@@ -371,9 +371,6 @@ void playRecording(const std::string& path, const OpenNI2FrameCallback& each) {
     cloud.header.stamp = pending_time;
     wanted = each(handed++, cloud, camera);
   };
-  auto frameError = [&](const char* stream, int index, const std::string& what) {
-    return Error(path + ": " + stream + " frame " + std::to_string(index) + ": " + what);
-  };
   openni::VideoStream* streams[2] = {&depth, &colour};
   while (wanted && (depth_read < depth_frames || pairing.waiting())) {
     if (pairing.waiting() && colour_read >= colour_frames) {
@@ -385,38 +382,43 @@ void playRecording(const std::string& path, const OpenNI2FrameCallback& each) {
     if (openni::OpenNI::waitForAnyStream(streams, has_colour ? 2 : 1, &ready, 5000) !=
         openni::STATUS_OK)
       break;  // the recording holds fewer frames than it says
+    const bool is_depth = ready == 0;
+    auto frameError = [&](const std::string& what) {
+      return Error(path + ": " + (is_depth ? "depth" : "colour") + " frame " +
+                   std::to_string(is_depth ? depth_read : colour_read) + ": " + what);
+    };
     openni::VideoFrameRef frame;
     if (streams[ready]->readFrame(&frame) != openni::STATUS_OK || !frame.isValid())
-      throw frameError(ready == 0 ? "depth" : "colour", ready == 0 ? depth_read : colour_read,
-                       "OpenNI2 cannot read it");
+      throw frameError("OpenNI2 cannot read it");
     if (frame.getWidth() != width || frame.getHeight() != height)
-      throw frameError(ready == 0 ? "depth" : "colour", ready == 0 ? depth_read : colour_read,
-                       std::to_string(frame.getWidth()) + " x " +
-                           std::to_string(frame.getHeight()) + ", not the stream's " +
-                           std::to_string(width) + " x " + std::to_string(height));
-    const auto* bytes = static_cast<const unsigned char*>(frame.getData());
-    const int pixel_bytes = ready == 0 ? 2 : 3;
-    if (frame.getStrideInBytes() < pixel_bytes * width ||
-        frame.getDataSize() < frame.getStrideInBytes() * (height - 1) + pixel_bytes * width)
-      throw frameError(ready == 0 ? "depth" : "colour", ready == 0 ? depth_read : colour_read,
-                       "its data is shorter than its size says");
-    std::vector<unsigned char> rows(std::size_t(pixel_bytes) * width * height);
-    for (int v = 0; v < height; ++v)
-      std::memcpy(rows.data() + std::size_t(pixel_bytes) * width * v,
-                  bytes + std::size_t(frame.getStrideInBytes()) * v,
-                  std::size_t(pixel_bytes) * width);
-    if (ready == 0) {
+      throw frameError(std::to_string(frame.getWidth()) + " x " +
+                       std::to_string(frame.getHeight()) + ", not the stream's " +
+                       std::to_string(width) + " x " + std::to_string(height));
+    const std::size_t row_bytes = std::size_t(is_depth ? 2 : 3) * width;
+    const std::size_t stride = std::size_t(frame.getStrideInBytes());
+    if (stride < row_bytes || std::size_t(frame.getDataSize()) < stride * (height - 1) + row_bytes)
+      throw frameError("its data is shorter than its size says");
+    // Row by row: OpenNI's rows may be padded.
+    auto copyRows = [&](void* destination) {
+      const auto* from = static_cast<const unsigned char*>(frame.getData());
+      auto* to = static_cast<unsigned char*>(destination);
+      for (int v = 0; v < height; ++v)
+        std::memcpy(to + row_bytes * v, from + stride * v, row_bytes);
+    };
+    if (is_depth) {
       ++depth_read;
       if (pairing.primary(frame.getTimestamp())) hand(last_colour);  // none came between
       if (!wanted) break;
       pending_depth.resize(std::size_t(width) * height);
-      std::memcpy(pending_depth.data(), rows.data(), rows.size());
+      copyRows(pending_depth.data());
       pending_time = frame.getTimestamp();
     } else {
+      std::vector<unsigned char> rgb(row_bytes * height);
+      copyRows(rgb.data());
       if (const auto paired = pairing.secondary(frame.getTimestamp()))
-        hand(paired->secondary == colour_read ? rows : last_colour);
+        hand(paired->secondary == colour_read ? rgb : last_colour);
       ++colour_read;
-      last_colour = std::move(rows);
+      last_colour = std::move(rgb);
     }
   }
   if (wanted && pairing.end()) hand(last_colour);
@@ -425,8 +427,8 @@ void playRecording(const std::string& path, const OpenNI2FrameCallback& each) {
   if (handed == 0) throw Error(path + ": OpenNI2 delivered no frame");
 }
 
-/// A live device through pcl::io::OpenNI2Grabber: its threads hand the newest frames over, at
-/// most kAhead waiting, while the caller works on one.
+/// A live device through pcl::io::OpenNI2Grabber: its threads hand the frames over as they
+/// come, at most kAhead waiting, while the caller works on one.
 void playDevice(const std::string& source, const OpenNI2FrameCallback& each) {
   const std::string name = source.empty() ? "openni2:" : source;
   // Recordings played earlier in the process stay in OpenNI's device list: only the others are
