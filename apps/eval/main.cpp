@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <map>
@@ -143,11 +144,27 @@ std::vector<std::uint8_t> scoringMask(const Scene& scene, const Prediction& pred
   return mask;
 }
 
+// FNV-1a of a label vector: the label digest's fingerprint of one prediction.
+std::uint64_t labelHash(const std::vector<std::uint8_t>& labels) {
+  std::uint64_t hash = 14695981039346656037ull;
+  for (std::uint8_t label : labels) hash = (hash ^ label) * 1099511628211ull;
+  return hash;
+}
+
 struct Evaluator {
   std::string suite;
   std::string images;  // folder for per-case overlays of organized frames ("" = none)
   std::vector<CaseRow> rows;
   std::map<std::string, std::vector<double>> sweep;  // setting -> learn IoUs
+  std::ostream* digest = nullptr;  // --label-digest: a line per prediction of ours or box_only
+
+  void writeDigest(const std::string& what, const std::vector<std::uint8_t>& labels) {
+    if (!digest) return;
+    std::int64_t count = 0;
+    for (std::uint8_t label : labels) count += label ? 1 : 0;
+    *digest << what << " " << labels.size() << " " << count << " " << std::hex
+            << labelHash(labels) << std::dec << "\n";
+  }
 
   // Runs one method on one prompt of one case; returns the scoring mask (empty on error).
   std::vector<std::uint8_t> run(const Case& c, const NamedMethod& method, const std::string& prompt,
@@ -170,6 +187,8 @@ struct Evaluator {
     row.iou = count.iou(), row.precision = count.precision(), row.recall = count.recall();
     row.iou_area =
         scene.score_points ? NAN : scoreBinary(predicted, c.truth, scene.graph->areas).iou();
+    if (record && (method.name.rfind("grabcut3d", 0) == 0 || method.name == "box_only"))
+      writeDigest(scene.name + " " + c.object + " " + method.name + " " + prompt, mask);
     if (record && !images.empty() && scene.organized) {
       writeFrameOverlay(
           images + "/" + scene.name + "_" + c.object + "_" + method.name + "_" + prompt + ".png",
@@ -216,7 +235,7 @@ void writeSweep(const std::string& folder,
 }  // namespace
 
 int main(int argc, char** argv) try {
-  std::string suite, data, out, method_list, images;
+  std::string suite, data, out, method_list, images, label_digest;
   bool jitter = false, do_sweep = false, tune_peers = false, ablation = false;
   int clicks = 0;
   Parameters click_parameters;
@@ -240,6 +259,9 @@ int main(int argc, char** argv) try {
       "grabcut3d_without_hole_bridge, grabcut3d_without_normal_filter, "
       "grabcut3d_without_box_edge, grabcut3d_without_filtered_sigma_u; grabcut3d_paper is ours "
       "without the component filter)")(
+      "label-digest", po::value(&label_digest),
+      "write a line per prediction of ours and box_only (case, method, prompt, size, count, "
+      "hash of the labels) to this file: scripts/compare_labels.sh compares two builds with it")(
       "images", po::value(&images),
       "osd: write each case's frame with the prediction marked to this folder (created)")(
       "sweep", po::bool_switch(&do_sweep), "also ours' (gamma, sigma_u, sigma_v) grid, learn part")(
@@ -316,6 +338,12 @@ int main(int argc, char** argv) try {
 
   if (!images.empty()) std::filesystem::create_directories(images);
   Evaluator evaluator{suite, images, {}, {}};
+  std::ofstream digest_file;
+  if (!label_digest.empty()) {
+    digest_file.open(label_digest);
+    if (!digest_file) throw Error(label_digest + ": cannot open for writing");
+    evaluator.digest = &digest_file;
+  }
   std::vector<NamedMethod> methods;
   for (auto& m : protocolMethods(suite, learned, ablation))
     if (selected(only, m.name)) methods.push_back(m);
@@ -349,6 +377,7 @@ int main(int argc, char** argv) try {
         const Scene& scene = *c.scene;
         click_rows.push_back(runClickProtocol(
             c, click_parameters, clicks, [&](const std::vector<std::uint8_t>& labels) {
+              evaluator.writeDigest(scene.name + " " + c.object + " clicks", labels);
               return scoreBinary(scoringMask(scene, Prediction{labels, {}}), c.truth).iou();
             }));
         const ClickCaseRow& r = click_rows.back();
