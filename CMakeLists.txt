@@ -12,6 +12,9 @@ endif()
 
 option(GRABCUT3D_BUILD_TESTS "Build the unit and application tests" ON)
 option(GRABCUT3D_BUILD_APPS "Build the command-line applications" ON)
+# The algorithm module and its tests alone, without PCL, VTK or Boost: proves the module needs
+# Eigen only (the ctest algorithm_without_pcl builds the project this way).
+option(GRABCUT3D_ALGORITHM_ONLY "Build only the algorithm module and its tests (Eigen alone)" OFF)
 option(GRABCUT3D_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(GRABCUT3D_SANITIZE)
   # Every report is an error: the first one stops the program with a non-zero status.
@@ -35,7 +38,7 @@ include(GNUInstallDirs)
 include(grabcut3dDependencies)
 
 add_subdirectory(modules)
-if(GRABCUT3D_BUILD_APPS)
+if(GRABCUT3D_BUILD_APPS AND NOT GRABCUT3D_ALGORITHM_ONLY)
   add_subdirectory(apps)
 endif()
 if(GRABCUT3D_BUILD_TESTS)
@@ -43,4 +46,6 @@ if(GRABCUT3D_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-include(grabcut3dPackage)
+if(NOT GRABCUT3D_ALGORITHM_ONLY)
+  include(grabcut3dPackage)
+endif()

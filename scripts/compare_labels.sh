@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Labels of two builds, compared case by case on every suite of the shared data:
-#   scripts/compare_labels.sh OLD_BUILD NEW_BUILD [OUT]
+#   scripts/compare_labels.sh OLD_BUILD NEW_BUILD [OUT]     (NEW_BUILD none: the old side alone)
 # Each build's grabcut3d_eval writes a label digest (--label-digest: per prediction of ours and
 # box_only, its size, object count and a hash of the labels) on the generated scenes (made by
 # each build's own `grabcut3d generate`, compared byte for byte), the OSD frames (jittered boxes
@@ -38,7 +38,14 @@ digest() {  # build side
     --label-digest "$dir/psb_ablation.txt" 2> /dev/null
 }
 
-digest "$1" old
+# GRABCUT3D_KEEP_OLD=1 keeps the old build's digests of an earlier run (one build to compare with
+# several others).
+if [ "${GRABCUT3D_KEEP_OLD:-0}" = 1 ] && [ -s "$out/old/psb_ablation.txt" ]; then
+  echo "compare_labels.sh: keeping the old digests in $out/old"
+else
+  digest "$1" old
+fi
+[ "$2" = none ] && exit 0  # the old side alone
 digest "$2" new
 status=0
 for s in 1 3 6 8; do

@@ -16,7 +16,7 @@
 #include <boost/graph/dijkstra_shortest_paths.hpp>
 
 #include "boost_flow.h"
-#include "grabcut3d/edge_weights.h"
+#include "grabcut3d/algorithm/edge_weights.h"
 
 namespace grabcut3d::bench {
 

@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "grabcut3d/box_prompt.h"
-#include "grabcut3d/parameters.h"
+#include "grabcut3d/algorithm/box_prompt.h"
+#include "grabcut3d/algorithm/parameters.h"
 #include "measure.h"
 
 class vtkPolyData;

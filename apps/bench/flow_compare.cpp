@@ -7,9 +7,9 @@
 #include <pcl/segmentation/grabcut_segmentation.h>
 
 #include "boost_flow.h"
-#include "grabcut3d/data_term.h"
-#include "grabcut3d/edge_weights.h"
-#include "grabcut3d/max_flow.h"
+#include "grabcut3d/algorithm/data_term.h"
+#include "grabcut3d/algorithm/edge_weights.h"
+#include "grabcut3d/algorithm/max_flow.h"
 #include "measure.h"
 
 namespace grabcut3d::bench {

@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "grabcut3d/box_prompt.h"
-#include "grabcut3d/mesh_graph.h"
-#include "grabcut3d/parameters.h"
+#include "grabcut3d/algorithm/box_prompt.h"
+#include "grabcut3d/algorithm/mesh_graph.h"
+#include "grabcut3d/algorithm/parameters.h"
 
 namespace grabcut3d::bench {
 

@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "grabcut3d/stopwatch.h"
+#include "grabcut3d/algorithm/stopwatch.h"
 
 namespace grabcut3d::bench {
 

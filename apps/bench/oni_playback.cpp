@@ -11,10 +11,10 @@
 
 #include <pcl/io/openni2_grabber.h>
 
-#include "grabcut3d/error.h"
-#include "grabcut3d/io.h"
-#include "grabcut3d/oni_recording.h"
-#include "grabcut3d/stopwatch.h"
+#include "grabcut3d/algorithm/error.h"
+#include "grabcut3d/io/mesh_io.h"
+#include "grabcut3d/cloud/oni_recording.h"
+#include "grabcut3d/algorithm/stopwatch.h"
 #include "report.h"
 
 namespace grabcut3d::bench {

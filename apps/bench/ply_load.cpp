@@ -8,12 +8,12 @@
 
 #include <pcl/io/ply_io.h>
 
-#include "grabcut3d/error.h"
-#include "grabcut3d/io.h"
-#include "grabcut3d/mesh_conversion.h"
-#include "grabcut3d/ply_reader.h"
-#include "grabcut3d/stopwatch.h"
-#include "grabcut3d/synthetic_scene.h"
+#include "grabcut3d/algorithm/error.h"
+#include "grabcut3d/io/mesh_io.h"
+#include "grabcut3d/mesh/mesh_conversion.h"
+#include "grabcut3d/io/ply_reader.h"
+#include "grabcut3d/algorithm/stopwatch.h"
+#include "grabcut3d/synthetic/synthetic_scene.h"
 #include "measure.h"
 #include "report.h"
 

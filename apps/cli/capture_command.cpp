@@ -17,17 +17,17 @@
 
 #include "commands.h"
 #include "frame_image.h"
-#include "grabcut3d/cloud_io.h"
-#include "grabcut3d/error.h"
-#include "grabcut3d/frame_camera.h"
-#include "grabcut3d/grabcut3d_mesh.h"
-#include "grabcut3d/io.h"
-#include "grabcut3d/label_transfer.h"
-#include "grabcut3d/mesh_conversion.h"
-#include "grabcut3d/oni_recording.h"
-#include "grabcut3d/organized_mesh.h"
-#include "grabcut3d/prompt_protocol.h"
-#include "grabcut3d/stopwatch.h"
+#include "grabcut3d/cloud/cloud_io.h"
+#include "grabcut3d/algorithm/error.h"
+#include "grabcut3d/cloud/frame_camera.h"
+#include "grabcut3d/mesh/grabcut3d_mesh.h"
+#include "grabcut3d/io/mesh_io.h"
+#include "grabcut3d/evaluation/label_transfer.h"
+#include "grabcut3d/mesh/mesh_conversion.h"
+#include "grabcut3d/cloud/oni_recording.h"
+#include "grabcut3d/cloud/organized_mesh.h"
+#include "grabcut3d/evaluation/prompt_protocol.h"
+#include "grabcut3d/algorithm/stopwatch.h"
 
 namespace grabcut3d::cli {
 

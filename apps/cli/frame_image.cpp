@@ -7,9 +7,9 @@
 #include <vtkNew.h>
 #include <vtkPNGWriter.h>
 
-#include "grabcut3d/error.h"
-#include "grabcut3d/io.h"
-#include "grabcut3d/scene_view.h"
+#include "grabcut3d/algorithm/error.h"
+#include "grabcut3d/io/mesh_io.h"
+#include "grabcut3d/viewer/scene_view.h"
 
 namespace grabcut3d::cli {
 

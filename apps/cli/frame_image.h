@@ -7,7 +7,7 @@
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
-#include "grabcut3d/box_prompt.h"
+#include "grabcut3d/algorithm/box_prompt.h"
 
 namespace grabcut3d::cli {
 

@@ -10,14 +10,14 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
-#include "grabcut3d/cloud_io.h"
-#include "grabcut3d/error.h"
-#include "grabcut3d/io.h"
-#include "grabcut3d/mesh_conversion.h"
-#include "grabcut3d/oni_recording.h"
-#include "grabcut3d/prompt_io.h"
-#include "grabcut3d/synthetic_frame.h"
-#include "grabcut3d/synthetic_scene.h"
+#include "grabcut3d/cloud/cloud_io.h"
+#include "grabcut3d/algorithm/error.h"
+#include "grabcut3d/io/mesh_io.h"
+#include "grabcut3d/mesh/mesh_conversion.h"
+#include "grabcut3d/cloud/oni_recording.h"
+#include "grabcut3d/io/prompt_io.h"
+#include "grabcut3d/synthetic/synthetic_frame.h"
+#include "grabcut3d/synthetic/synthetic_scene.h"
 
 namespace grabcut3d::cli {
 

@@ -8,7 +8,7 @@
 #include <boost/program_options/parsers.hpp>
 
 #include "commands.h"
-#include "grabcut3d/error.h"
+#include "grabcut3d/algorithm/error.h"
 
 namespace {
 

@@ -9,11 +9,11 @@
 #include <boost/program_options.hpp>
 
 #include "commands.h"
-#include "grabcut3d/error.h"
-#include "grabcut3d/io.h"
-#include "grabcut3d/mesh_conversion.h"
-#include "grabcut3d/prompt_io.h"
-#include "grabcut3d/scene_view.h"
+#include "grabcut3d/algorithm/error.h"
+#include "grabcut3d/io/mesh_io.h"
+#include "grabcut3d/mesh/mesh_conversion.h"
+#include "grabcut3d/io/prompt_io.h"
+#include "grabcut3d/viewer/scene_view.h"
 
 namespace grabcut3d::cli {
 

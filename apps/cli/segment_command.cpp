@@ -8,12 +8,12 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
-#include "grabcut3d/binary_scores.h"
-#include "grabcut3d/error.h"
-#include "grabcut3d/grabcut3d_mesh.h"
-#include "grabcut3d/io.h"
-#include "grabcut3d/prompt_io.h"
-#include "grabcut3d/stopwatch.h"
+#include "grabcut3d/evaluation/binary_scores.h"
+#include "grabcut3d/algorithm/error.h"
+#include "grabcut3d/mesh/grabcut3d_mesh.h"
+#include "grabcut3d/io/mesh_io.h"
+#include "grabcut3d/io/prompt_io.h"
+#include "grabcut3d/algorithm/stopwatch.h"
 
 namespace grabcut3d::cli {
 

@@ -7,11 +7,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "grabcut3d/click_simulation.h"
-#include "grabcut3d/io.h"
-#include "grabcut3d/label_transfer.h"
-#include "grabcut3d/mesh_view.h"
-#include "grabcut3d/segmentation.h"
+#include "grabcut3d/evaluation/click_simulation.h"
+#include "grabcut3d/io/mesh_io.h"
+#include "grabcut3d/evaluation/label_transfer.h"
+#include "grabcut3d/mesh/mesh_view.h"
+#include "grabcut3d/algorithm/segmentation.h"
 
 namespace grabcut3d::eval {
 

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "eval_case.h"
-#include "grabcut3d/parameters.h"
+#include "grabcut3d/algorithm/parameters.h"
 
 namespace grabcut3d::eval {
 

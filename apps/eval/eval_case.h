@@ -12,9 +12,9 @@
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
-#include "grabcut3d/box_prompt.h"
-#include "grabcut3d/mesh_graph.h"
-#include "grabcut3d/surface_graph.h"
+#include "grabcut3d/algorithm/box_prompt.h"
+#include "grabcut3d/algorithm/mesh_graph.h"
+#include "grabcut3d/algorithm/surface_graph.h"
 
 namespace grabcut3d::eval {
 

@@ -1,4 +1,4 @@
-#include "grabcut3d/segmentation.h"
+#include "grabcut3d/algorithm/segmentation.h"
 #include "methods.h"
 
 namespace grabcut3d::eval {

@@ -3,7 +3,7 @@
 #include <pcl/segmentation/lccp_segmentation.h>
 #include <pcl/segmentation/supervoxel_clustering.h>
 
-#include "grabcut3d/prompt_protocol.h"
+#include "grabcut3d/evaluation/prompt_protocol.h"
 #include "methods.h"
 
 namespace grabcut3d::eval {

@@ -3,7 +3,7 @@
 // The methods compared, all behind the same signature: a scene and the boxes in, a mask out.
 
 #include "eval_case.h"
-#include "grabcut3d/parameters.h"
+#include "grabcut3d/algorithm/parameters.h"
 
 namespace grabcut3d::eval {
 

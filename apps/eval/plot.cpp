@@ -8,8 +8,8 @@
 #include <vtkNew.h>
 #include <vtkPNGWriter.h>
 
-#include "grabcut3d/error.h"
-#include "grabcut3d/io.h"
+#include "grabcut3d/algorithm/error.h"
+#include "grabcut3d/io/mesh_io.h"
 #include "report.h"
 
 namespace grabcut3d::eval {

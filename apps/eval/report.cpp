@@ -6,7 +6,7 @@
 #include <set>
 #include <sstream>
 
-#include "grabcut3d/io.h"
+#include "grabcut3d/io/mesh_io.h"
 
 namespace grabcut3d::eval {
 namespace {

@@ -10,7 +10,7 @@
 #include <pcl/point_types.h>
 #include <nlohmann/json.hpp>
 
-#include "grabcut3d/box_prompt.h"
+#include "grabcut3d/algorithm/box_prompt.h"
 
 namespace grabcut3d::eval {
 

@@ -6,11 +6,11 @@
 #include <pcl/io/pcd_io.h>
 #include <Eigen/Geometry>
 
-#include "grabcut3d/error.h"
-#include "grabcut3d/frame_camera.h"
-#include "grabcut3d/io.h"
-#include "grabcut3d/organized_mesh.h"
-#include "grabcut3d/prompt_protocol.h"
+#include "grabcut3d/algorithm/error.h"
+#include "grabcut3d/cloud/frame_camera.h"
+#include "grabcut3d/io/mesh_io.h"
+#include "grabcut3d/cloud/organized_mesh.h"
+#include "grabcut3d/evaluation/prompt_protocol.h"
 #include "suites.h"
 
 namespace grabcut3d::eval {

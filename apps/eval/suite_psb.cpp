@@ -4,9 +4,9 @@
 #include <map>
 #include <sstream>
 
-#include "grabcut3d/error.h"
-#include "grabcut3d/io.h"
-#include "grabcut3d/prompt_protocol.h"
+#include "grabcut3d/algorithm/error.h"
+#include "grabcut3d/io/mesh_io.h"
+#include "grabcut3d/evaluation/prompt_protocol.h"
 #include "suites.h"
 
 namespace grabcut3d::eval {

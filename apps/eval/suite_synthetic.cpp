@@ -4,11 +4,11 @@
 #include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
-#include "grabcut3d/error.h"
-#include "grabcut3d/io.h"
-#include "grabcut3d/mesh_conversion.h"
-#include "grabcut3d/prompt_io.h"
-#include "grabcut3d/prompt_protocol.h"
+#include "grabcut3d/algorithm/error.h"
+#include "grabcut3d/io/mesh_io.h"
+#include "grabcut3d/mesh/mesh_conversion.h"
+#include "grabcut3d/io/prompt_io.h"
+#include "grabcut3d/evaluation/prompt_protocol.h"
 #include "suites.h"
 
 namespace grabcut3d::eval {

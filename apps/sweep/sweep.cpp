@@ -9,11 +9,11 @@
 #include <boost/program_options.hpp>
 
 #include "command_line.h"
-#include "grabcut3d/binary_scores.h"
-#include "grabcut3d/error.h"
-#include "grabcut3d/mesh_graph.h"
-#include "grabcut3d/segmentation.h"
-#include "grabcut3d/synthetic_scene.h"
+#include "grabcut3d/evaluation/binary_scores.h"
+#include "grabcut3d/algorithm/error.h"
+#include "grabcut3d/algorithm/mesh_graph.h"
+#include "grabcut3d/algorithm/segmentation.h"
+#include "grabcut3d/synthetic/synthetic_scene.h"
 
 namespace po = boost::program_options;
 using namespace grabcut3d;

@@ -14,7 +14,7 @@
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 
-#include "grabcut3d/vtk_camera.h"
+#include "grabcut3d/viewer/vtk_camera.h"
 
 namespace grabcut3d::viewer {
 

@@ -7,7 +7,7 @@
 #include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkNew.h>
 
-#include "grabcut3d/box_prompt.h"
+#include "grabcut3d/algorithm/box_prompt.h"
 
 class vtkActor2D;
 class vtkPoints;

@@ -21,13 +21,13 @@
 
 #include "box_style.h"
 #include "command_line.h"
-#include "grabcut3d/error.h"
-#include "grabcut3d/grabcut3d_mesh.h"
-#include "grabcut3d/io.h"
-#include "grabcut3d/mesh_conversion.h"
-#include "grabcut3d/prompt_io.h"
-#include "grabcut3d/scene_view.h"
-#include "grabcut3d/vtk_camera.h"
+#include "grabcut3d/algorithm/error.h"
+#include "grabcut3d/mesh/grabcut3d_mesh.h"
+#include "grabcut3d/io/mesh_io.h"
+#include "grabcut3d/mesh/mesh_conversion.h"
+#include "grabcut3d/io/prompt_io.h"
+#include "grabcut3d/viewer/scene_view.h"
+#include "grabcut3d/viewer/vtk_camera.h"
 
 namespace grabcut3d::viewer {
 namespace {

@@ -2,12 +2,12 @@
 # consumer project.
 if(GRABCUT3D_BUILD_APPS)
   add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TARGET_FILE:grabcut3d> ${PROJECT_SOURCE_DIR})
-  set_tests_properties(cli PROPERTIES TIMEOUT 300)
+  set_tests_properties(cli PROPERTIES TIMEOUT 300 LABELS apps)
 endif()
 add_test(NAME package_consumer
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_package.sh
     ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/consumer)
-set_tests_properties(package_consumer PROPERTIES TIMEOUT 600)
+set_tests_properties(package_consumer PROPERTIES TIMEOUT 600 LABELS slow)
 # grabcut3d_eval on a tiny data set per suite (the real-data ones skip when
 # ../shared/datasets is absent).
 if(GRABCUT3D_BUILD_APPS)
@@ -15,7 +15,7 @@ if(GRABCUT3D_BUILD_APPS)
     add_test(NAME eval_${suite}
       COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_eval.sh $<TARGET_FILE:grabcut3d_eval>
         $<TARGET_FILE:grabcut3d> ${PROJECT_SOURCE_DIR}/../shared/datasets ${suite})
-    set_tests_properties(eval_${suite} PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+    set_tests_properties(eval_${suite} PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 LABELS apps)
   endforeach()
 endif()
 # grabcut3d capture on a generated capture (always) and on real Kinect frames (skipped when
@@ -25,6 +25,6 @@ if(GRABCUT3D_BUILD_APPS)
     add_test(NAME capture_${mode}
       COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_capture.sh $<TARGET_FILE:grabcut3d>
         ${PROJECT_SOURCE_DIR}/../shared/datasets ${mode})
-    set_tests_properties(capture_${mode} PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+    set_tests_properties(capture_${mode} PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 LABELS apps)
   endforeach()
 endif()

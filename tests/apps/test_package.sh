@@ -10,4 +10,6 @@ cmake --install "$build" --prefix "$work/prefix" > "$work/install.log"
 cmake -S "$consumer" -B "$work/build" -DCMAKE_PREFIX_PATH="$work/prefix" \
   -DCMAKE_BUILD_TYPE=Release > "$work/configure.log" 2>&1 || { cat "$work/configure.log"; exit 1; }
 cmake --build "$work/build" > "$work/build.log" 2>&1 || { cat "$work/build.log"; exit 1; }
-"$work/build/consumer"
+for program in consumer consumer_modules consumer_algorithm; do
+  "$work/build/$program"
+done

@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "grabcut3d/frame_pairing.h"
+#include "grabcut3d/cloud/frame_pairing.h"
 
 namespace grabcut3d {
 namespace {

@@ -9,11 +9,11 @@
 #include <pcl/filters/extract_indices.h>
 #include <pcl/io/pcd_io.h>
 
-#include "grabcut3d/binary_scores.h"
-#include "grabcut3d/error.h"
-#include "grabcut3d/grabcut3d_cloud.h"
-#include "grabcut3d/mesh_graph.h"
-#include "grabcut3d/synthetic_scene.h"
+#include "grabcut3d/evaluation/binary_scores.h"
+#include "grabcut3d/algorithm/error.h"
+#include "grabcut3d/cloud/grabcut3d_cloud.h"
+#include "grabcut3d/algorithm/mesh_graph.h"
+#include "grabcut3d/synthetic/synthetic_scene.h"
 
 namespace grabcut3d {
 namespace {

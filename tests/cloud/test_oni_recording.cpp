@@ -8,10 +8,10 @@
 
 #include <gtest/gtest.h>
 
-#include "grabcut3d/error.h"
-#include "grabcut3d/frame_camera.h"
-#include "grabcut3d/oni_recording.h"
-#include "grabcut3d/synthetic_frame.h"
+#include "grabcut3d/algorithm/error.h"
+#include "grabcut3d/cloud/frame_camera.h"
+#include "grabcut3d/cloud/oni_recording.h"
+#include "grabcut3d/synthetic/synthetic_frame.h"
 
 namespace grabcut3d {
 namespace {

@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include "grabcut3d/error.h"
-#include "grabcut3d/label_transfer.h"
+#include "grabcut3d/algorithm/error.h"
+#include "grabcut3d/evaluation/label_transfer.h"
 #include "test_meshes.h"
 
 namespace grabcut3d {

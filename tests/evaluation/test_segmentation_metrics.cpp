@@ -3,13 +3,13 @@
 
 #include <gtest/gtest.h>
 
-#include "grabcut3d/consistency_error.h"
-#include "grabcut3d/contingency_table.h"
-#include "grabcut3d/cut_discrepancy.h"
-#include "grabcut3d/error.h"
-#include "grabcut3d/hamming_distance.h"
-#include "grabcut3d/rand_index.h"
-#include "grabcut3d/segmentation_comparison.h"
+#include "grabcut3d/evaluation/consistency_error.h"
+#include "grabcut3d/evaluation/contingency_table.h"
+#include "grabcut3d/evaluation/cut_discrepancy.h"
+#include "grabcut3d/algorithm/error.h"
+#include "grabcut3d/evaluation/hamming_distance.h"
+#include "grabcut3d/evaluation/rand_index.h"
+#include "grabcut3d/evaluation/segmentation_comparison.h"
 #include "test_meshes.h"
 
 namespace grabcut3d {

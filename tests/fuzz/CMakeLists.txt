@@ -9,6 +9,7 @@ foreach(target prompt segment ply)
     add_executable(fuzz_${target} fuzz_${target}.cpp standalone_main.cpp)
     add_test(NAME fuzz_smoke_${target}
       COMMAND fuzz_${target} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target})
+    set_tests_properties(fuzz_smoke_${target} PROPERTIES LABELS apps)
   endif()
   target_link_libraries(fuzz_${target} PRIVATE grabcut3d::core)
 endforeach()

@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <string>
 
-#include "grabcut3d/error.h"
-#include "grabcut3d/prompt_io.h"
+#include "grabcut3d/algorithm/error.h"
+#include "grabcut3d/io/prompt_io.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -7,10 +7,10 @@
 #include <cstring>
 #include <memory>
 
-#include "grabcut3d/box_prompt.h"
-#include "grabcut3d/error.h"
-#include "grabcut3d/mesh_graph.h"
-#include "grabcut3d/segmentation.h"
+#include "grabcut3d/algorithm/box_prompt.h"
+#include "grabcut3d/algorithm/error.h"
+#include "grabcut3d/algorithm/mesh_graph.h"
+#include "grabcut3d/algorithm/segmentation.h"
 
 namespace {
 

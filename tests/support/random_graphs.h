@@ -4,8 +4,8 @@
 
 #include <random>
 
-#include "grabcut3d/edge_weights.h"
-#include "grabcut3d/surface_graph.h"
+#include "grabcut3d/algorithm/edge_weights.h"
+#include "grabcut3d/algorithm/surface_graph.h"
 
 namespace grabcut3d::testing {
 

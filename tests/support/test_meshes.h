@@ -1,10 +1,12 @@
 #pragma once
 
-// Small meshes with known topology, shared by the core tests.
+// Small meshes with known topology and helpers on them, shared by the modules' tests.
 
 #include <cmath>
+#include <set>
+#include <vector>
 
-#include "grabcut3d/mesh_graph.h"
+#include "grabcut3d/algorithm/mesh_graph.h"
 
 namespace grabcut3d::testing {
 
@@ -66,6 +68,19 @@ inline MeshArrays hinge(double angle) {
   mesh.addFace({0, 2, 1});
   mesh.addFace({0, 1, 3});
   return mesh;
+}
+
+/// |a and b| / |a or b| of two masks of one size (1 when both are empty).
+inline double maskIou(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {
+  std::size_t both = 0, either = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) both += a[i] && b[i], either += a[i] || b[i];
+  return either ? double(both) / double(either) : 1.0;
+}
+
+/// The neighbours of `node` in `graph`.
+inline std::set<std::int32_t> neighbourSet(const SurfaceGraph& graph, std::int32_t node) {
+  return {graph.neighbors.begin() + graph.offsets[node],
+          graph.neighbors.begin() + graph.offsets[node + 1]};
 }
 
 }  // namespace grabcut3d::testing

@@ -10,10 +10,10 @@
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 
-#include "grabcut3d/box_prompt.h"
-#include "grabcut3d/error.h"
-#include "grabcut3d/mesh_graph.h"
-#include "grabcut3d/synthetic_scene.h"
+#include "grabcut3d/algorithm/box_prompt.h"
+#include "grabcut3d/algorithm/error.h"
+#include "grabcut3d/algorithm/mesh_graph.h"
+#include "grabcut3d/synthetic/synthetic_scene.h"
 
 namespace grabcut3d {
 namespace {

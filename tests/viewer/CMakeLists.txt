@@ -2,7 +2,8 @@
 # command run as a user runs them, under xvfb-run (VTK 9.1 of Debian renders through GLX only).
 grabcut3d_add_test(test_viewer
   SOURCES test_vtk_camera.cpp
-  LIBS grabcut3d::viewer VTK::RenderingCore)
+  LIBS grabcut3d::viewer VTK::RenderingCore
+  LABEL viewer)
 vtk_module_autoinit(TARGETS test_viewer MODULES VTK::RenderingCore VTK::RenderingOpenGL2)
 
 if(GRABCUT3D_BUILD_APPS)
@@ -24,6 +25,6 @@ if(GRABCUT3D_BUILD_APPS)
   foreach(case ReplayedRubberBand ReplayedClicks SecondBox Screenshot VertexColours BadInput)
     add_test(NAME viewer_apps.${case}
       COMMAND ${display_prefix} $<TARGET_FILE:test_viewer_apps> --gtest_filter=*.${case}*)
-    set_tests_properties(viewer_apps.${case} PROPERTIES TIMEOUT 300 RESOURCE_LOCK xvfb)
+    set_tests_properties(viewer_apps.${case} PROPERTIES TIMEOUT 300 RESOURCE_LOCK xvfb LABELS viewer)
   endforeach()
 endif()

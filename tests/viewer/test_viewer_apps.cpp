@@ -20,13 +20,13 @@
 #include <vtkPNGReader.h>
 #include <vtkPolyData.h>
 
-#include "grabcut3d/binary_scores.h"
-#include "grabcut3d/io.h"
-#include "grabcut3d/mesh_conversion.h"
-#include "grabcut3d/mesh_graph.h"
-#include "grabcut3d/prompt_io.h"
-#include "grabcut3d/scene_view.h"
-#include "grabcut3d/synthetic_scene.h"
+#include "grabcut3d/evaluation/binary_scores.h"
+#include "grabcut3d/io/mesh_io.h"
+#include "grabcut3d/mesh/mesh_conversion.h"
+#include "grabcut3d/algorithm/mesh_graph.h"
+#include "grabcut3d/io/prompt_io.h"
+#include "grabcut3d/viewer/scene_view.h"
+#include "grabcut3d/synthetic/synthetic_scene.h"
 
 namespace grabcut3d {
 namespace {

@@ -10,8 +10,8 @@
 #include <vtkRenderer.h>
 #include <Eigen/Geometry>
 
-#include "grabcut3d/error.h"
-#include "grabcut3d/vtk_camera.h"
+#include "grabcut3d/algorithm/error.h"
+#include "grabcut3d/viewer/vtk_camera.h"
 
 namespace grabcut3d {
 namespace {

@@ -1,4 +1,4 @@
-#include "grabcut3d/cloud_graph.h"
+#include "grabcut3d/cloud/cloud_graph.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include <pcl/features/normal_3d.h>
 #include <pcl/search/kdtree.h>
 
-#include "grabcut3d/error.h"
+#include "grabcut3d/algorithm/error.h"
 
 namespace grabcut3d {
 

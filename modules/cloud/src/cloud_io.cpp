@@ -1,4 +1,4 @@
-#include "grabcut3d/cloud_io.h"
+#include "grabcut3d/cloud/cloud_io.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -7,9 +7,9 @@
 #include <pcl/common/io.h>
 #include <pcl/io/pcd_io.h>
 
-#include "grabcut3d/error.h"
-#include "grabcut3d/io.h"
-#include "grabcut3d/memory_budget.h"
+#include "grabcut3d/algorithm/error.h"
+#include "grabcut3d/io/mesh_io.h"
+#include "grabcut3d/io/memory_budget.h"
 
 namespace grabcut3d {
 

@@ -1,8 +1,8 @@
-#include "grabcut3d/frame_camera.h"
+#include "grabcut3d/cloud/frame_camera.h"
 
 #include <string>
 
-#include "grabcut3d/error.h"
+#include "grabcut3d/algorithm/error.h"
 
 namespace grabcut3d {
 

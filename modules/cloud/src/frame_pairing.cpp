@@ -1,4 +1,4 @@
-#include "grabcut3d/frame_pairing.h"
+#include "grabcut3d/cloud/frame_pairing.h"
 
 namespace grabcut3d {
 

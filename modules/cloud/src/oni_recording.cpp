@@ -1,4 +1,4 @@
-#include "grabcut3d/oni_recording.h"
+#include "grabcut3d/cloud/oni_recording.h"
 
 #include <algorithm>
 #include <chrono>
@@ -18,9 +18,9 @@
 #include <pcl/io/openni2/openni2_device_manager.h>
 #include <pcl/io/openni2_grabber.h>
 
-#include "grabcut3d/error.h"
-#include "grabcut3d/frame_pairing.h"
-#include "grabcut3d/io.h"
+#include "grabcut3d/algorithm/error.h"
+#include "grabcut3d/cloud/frame_pairing.h"
+#include "grabcut3d/io/mesh_io.h"
 
 namespace grabcut3d {
 

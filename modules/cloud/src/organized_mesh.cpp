@@ -1,11 +1,11 @@
-#include "grabcut3d/organized_mesh.h"
+#include "grabcut3d/cloud/organized_mesh.h"
 
 #include <cmath>
 #include <string>
 
 #include <pcl/surface/organized_fast_mesh.h>
 
-#include "grabcut3d/error.h"
+#include "grabcut3d/algorithm/error.h"
 
 namespace grabcut3d {
 

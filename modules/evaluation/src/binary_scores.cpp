@@ -1,8 +1,8 @@
-#include "grabcut3d/binary_scores.h"
+#include "grabcut3d/evaluation/binary_scores.h"
 
 #include <string>
 
-#include "grabcut3d/error.h"
+#include "grabcut3d/algorithm/error.h"
 
 namespace grabcut3d {
 

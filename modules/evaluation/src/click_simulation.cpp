@@ -1,10 +1,11 @@
-#include "grabcut3d/click_simulation.h"
+#include "grabcut3d/evaluation/click_simulation.h"
 
 #include <algorithm>
 #include <string>
 
-#include "grabcut3d/error.h"
-#include "grabcut3d/graph_components.h"
+#include "grabcut3d/algorithm/error.h"
+#include "grabcut3d/algorithm/graph_components.h"
+#include "grabcut3d/mesh/picking.h"
 
 namespace grabcut3d {
 

@@ -1,8 +1,8 @@
-#include "grabcut3d/consistency_error.h"
+#include "grabcut3d/evaluation/consistency_error.h"
 
 #include <algorithm>
 
-#include "grabcut3d/contingency_table.h"
+#include "grabcut3d/evaluation/contingency_table.h"
 
 namespace grabcut3d {
 

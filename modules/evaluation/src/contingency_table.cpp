@@ -1,10 +1,10 @@
-#include "grabcut3d/contingency_table.h"
+#include "grabcut3d/evaluation/contingency_table.h"
 
 #include <algorithm>
 #include <numeric>
 #include <string>
 
-#include "grabcut3d/error.h"
+#include "grabcut3d/algorithm/error.h"
 
 namespace grabcut3d {
 namespace {

@@ -1,4 +1,4 @@
-#include "grabcut3d/cut_discrepancy.h"
+#include "grabcut3d/evaluation/cut_discrepancy.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,7 @@
 
 #include <Eigen/Geometry>
 
-#include "grabcut3d/error.h"
+#include "grabcut3d/algorithm/error.h"
 
 namespace grabcut3d {
 namespace {

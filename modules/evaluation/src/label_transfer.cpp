@@ -1,8 +1,8 @@
-#include "grabcut3d/label_transfer.h"
+#include "grabcut3d/evaluation/label_transfer.h"
 
 #include <string>
 
-#include "grabcut3d/error.h"
+#include "grabcut3d/algorithm/error.h"
 
 namespace grabcut3d {
 

@@ -1,11 +1,11 @@
-#include "grabcut3d/prompt_protocol.h"
+#include "grabcut3d/evaluation/prompt_protocol.h"
 
 #include <algorithm>
 #include <limits>
 
 #include <Eigen/Geometry>
 
-#include "grabcut3d/error.h"
+#include "grabcut3d/algorithm/error.h"
 
 namespace grabcut3d {
 

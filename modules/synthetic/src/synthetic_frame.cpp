@@ -1,4 +1,4 @@
-#include "grabcut3d/synthetic_frame.h"
+#include "grabcut3d/synthetic/synthetic_frame.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 
 #include <Eigen/Geometry>
 
-#include "grabcut3d/error.h"
+#include "grabcut3d/algorithm/error.h"
 
 namespace grabcut3d {
 

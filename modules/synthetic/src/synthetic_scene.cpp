@@ -1,4 +1,4 @@
-#include "grabcut3d/synthetic_scene.h"
+#include "grabcut3d/synthetic/synthetic_scene.h"
 
 #include <algorithm>
 #include <array>
@@ -24,7 +24,7 @@
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 
-#include "grabcut3d/error.h"
+#include "grabcut3d/algorithm/error.h"
 
 namespace grabcut3d {
 

@@ -1,4 +1,4 @@
-#include "grabcut3d/scene_view.h"
+#include "grabcut3d/viewer/scene_view.h"
 
 #include <algorithm>
 #include <cmath>
@@ -26,9 +26,9 @@
 #include <Eigen/Core>
 #include <Eigen/LU>
 
-#include "grabcut3d/error.h"
-#include "grabcut3d/io.h"
-#include "grabcut3d/vtk_camera.h"
+#include "grabcut3d/algorithm/error.h"
+#include "grabcut3d/io/mesh_io.h"
+#include "grabcut3d/viewer/vtk_camera.h"
 
 // Last: Xlib defines macros (None, Status, ...) that clash with VTK and Eigen names.
 #include <X11/Xlib.h>

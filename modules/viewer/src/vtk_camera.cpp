@@ -1,4 +1,4 @@
-#include "grabcut3d/vtk_camera.h"
+#include "grabcut3d/viewer/vtk_camera.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@
 #include <vtkTransform.h>
 #include <Eigen/Geometry>
 
-#include "grabcut3d/error.h"
+#include "grabcut3d/algorithm/error.h"
 
 namespace grabcut3d {
 

@@ -1,9 +1,12 @@
-// Extracts an object of a generated scene through the installed libraries.
+// Extracts an object of a generated scene through the installed libraries, as code written
+// before the modules were split does: grabcut3d::core and the old header names.
 #include <iostream>
 
 #include <grabcut3d/grabcut3d_mesh.h>
-#include <grabcut3d/mesh_conversion.h>
-#include <grabcut3d/synthetic_scene.h>
+#include <grabcut3d/mesh/mesh_conversion.h>
+#include <grabcut3d/io.h>
+#include <grabcut3d/prompt_io.h>
+#include <grabcut3d/synthetic/synthetic_scene.h>
 
 int main() {
   grabcut3d::SyntheticSceneSpec spec;

@@ -1,0 +1,42 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "grabcut3d/algorithm/surface_graph.h"
+
+namespace grabcut3d {
+
+/// The labels with only one connected part of the object (links of the graph) kept: the part
+/// of largest total `weight` (one entry per node; empty: the face areas). Ties go to the part
+/// holding the smallest node index. `labels` has one entry per node (1 = object).
+///
+/// `hole_bridge` > 0 (a length, in the units of the positions) also keeps parts that lie across
+/// a hole of the surface: where the graph falls apart into separate pieces (no path of links at
+/// all, e.g. where a depth camera's mesher drops the faces seen edge-on at a bowl's rim or a
+/// box's top edge), a piece's heaviest part is kept when one of its border nodes (fewer than
+/// three links: a face with an open edge) lies within `hole_bridge` of a border node of a kept
+/// part, repeatedly, so the object is not cut at the scanner's holes. Parts separated from the
+/// kept one by nodes labelled background (a patch of table cut loose) are still dropped: that
+/// separation is evidence, a hole is not; and where a box cuts a surface the faces at the cut
+/// keep their links (to the ring of the box region), so they are no border.
+///
+/// `always_keep` (node indices, e.g. the faces of object clicks): the parts holding any of them
+/// are kept too, besides the heaviest (and bridge to other pieces like it), so the filter never
+/// drops a node the user marked as object.
+///
+/// Why: the energy calls object anything the cut can enclose along concave creases, so besides
+/// the target it can pick up pockets of other things that lie in the box, such as the inside
+/// of a neighbouring cup or the strip of a neighbour's chamfered crease. The user drew the box
+/// around one object. The segmentation weighs the parts by the data term's cost of calling
+/// them background, sum over the part of 1 - exp(-G / sigma_u): the part that is deepest
+/// inside the box's evidence, not merely the biggest (on Kinect scenes a patch of table cut
+/// loose by noise can outgrow the object). This is not in Meyer and Do's paper;
+/// Parameters::keep_largest_component turns it off.
+std::vector<std::uint8_t> keepLargestComponent(const SurfaceGraph& graph,
+                                               const std::vector<std::uint8_t>& labels,
+                                               const std::vector<double>& weight = {},
+                                               double hole_bridge = 0.0,
+                                               const std::vector<std::int32_t>& always_keep = {});
+
+}  // namespace grabcut3d

@@ -1,0 +1,30 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "grabcut3d/algorithm/surface_graph.h"
+
+namespace grabcut3d {
+
+/// The graph's node normals with the sensor noise filtered out and the creases kept:
+/// `iterations` passes of bilateral normal filtering (Zheng et al., "Bilateral normal filtering
+/// for mesh denoising", TVCG 2011) over the links, each pass
+///   n_i <- normalise( sum over j in {i} and i's neighbours of a_j w(n_i, n_j) n_j ),
+///   w(n_i, n_j) = exp(-|n_i - n_j|^2 / (2 sigma^2)),
+/// a_j the node areas. Across a crease the normals differ by far more than `sigma`, so they are
+/// not averaged together; the noise of a depth camera's mesh (normals a few tens of degrees
+/// apart on a flat table) is. The kernel never quite vanishes, so many passes round a crease
+/// off over a few links on either side (64 passes: a 60 degree fold turns over about 4 links
+/// each way) while keeping its place. Zero normals (degenerate faces) stay zero and do not
+/// count.
+/// Only the nodes of `region` (one flag per node; empty: all) and their neighbours are filtered,
+/// the others keep their normals: d_theta of the links that touch the region needs no more.
+/// Returns one unit (or zero) normal per node; 0 iterations return graph.normals.
+std::vector<Eigen::Vector3d> filteredNormals(const SurfaceGraph& graph, int iterations,
+                                             double sigma,
+                                             const std::vector<std::uint8_t>& region = {});
+
+}  // namespace grabcut3d

@@ -1,0 +1,29 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "grabcut3d/algorithm/box_prompt.h"
+
+namespace grabcut3d {
+
+/// Which of the `candidates` (one flag per point) the user could see in the box they drew:
+/// a candidate is visible in a box when no other candidate lies in front of it, within the
+/// box's rectangle, from the box's camera, and visible overall when it is visible in at least
+/// one box. `points` are the node positions (face centroids); the result has one entry per
+/// point (0 for non-candidates).
+///
+/// How: a depth buffer over the rectangle, the candidates splatted at their projected
+/// positions. Its cells are sized so that about `points_per_cell` candidates fall in each (a
+/// cell much smaller than the spacing of the projected points would let hidden points show
+/// through the gaps), and a candidate is visible when its depth is within `thickness` (scene
+/// units: how far behind the nearest surface still counts as that surface) of its cell's
+/// nearest depth.
+std::vector<std::uint8_t> visibleInBoxes(const std::vector<Eigen::Vector3d>& points,
+                                         const std::vector<std::uint8_t>& candidates,
+                                         const std::vector<BoxPrompt>& boxes, double thickness,
+                                         double points_per_cell = 4.0);
+
+}  // namespace grabcut3d

@@ -1,0 +1,157 @@
+// The graph cut and the refinement loop: on small graphs the solver's labelling has the least
+// energy of all 2^n labellings; the loop stops when the labels settle or at the cap.
+
+#include <gtest/gtest.h>
+
+#include <limits>
+#include <string>
+#include <utility>
+
+#include "grabcut3d/algorithm/data_term.h"
+#include "grabcut3d/algorithm/error.h"
+#include "grabcut3d/algorithm/mesh_graph.h"
+#include "grabcut3d/algorithm/segmentation.h"
+#include "random_graphs.h"
+#include "test_meshes.h"
+
+namespace grabcut3d {
+namespace {
+
+double bruteForceMinimum(const SurfaceGraph& graph, const EdgeWeights& weights,
+                         const DataTerm& data, const std::vector<std::uint8_t>& foreground,
+                         const Parameters& parameters) {
+  const int n = graph.numNodes();
+  double best = std::numeric_limits<double>::infinity();
+  std::vector<std::uint8_t> labels(n);
+  for (std::uint32_t code = 0; code < (1u << n); ++code) {
+    for (int i = 0; i < n; ++i) labels[i] = (code >> i) & 1u;
+    best = std::min(best, segmentationEnergy(graph, weights, data, foreground, labels, parameters));
+  }
+  return best;
+}
+
+void expectMinimumEnergy(double hard_background_cost) {
+  std::mt19937 random(5);
+  for (int trial = 0; trial < 60; ++trial) {
+    const int n = 3 + trial % 14;  // up to 16 nodes
+    auto graph = std::make_shared<SurfaceGraph>(testing::randomGraph(n, 3.0, random));
+    const std::vector<std::uint8_t> foreground = testing::randomMask(n, 0.75, random);
+    Parameters parameters;
+    parameters.max_iterations = 1;
+    parameters.hard_background_cost = hard_background_cost;
+    parameters.keep_largest_component = false;  // the bare minimum cut
+    parameters.gamma = 0.5 + trial % 5;         // vary the balance so both terms matter
+    const GrabCutSolver solver(graph, parameters);
+    const SegmentationResult result = solver.segment(foreground);
+    const DataTerm data = computeDataTerm(*graph, result.weights, foreground, parameters);
+    const double best = bruteForceMinimum(*graph, result.weights, data, foreground, parameters);
+    EXPECT_NEAR(result.energy, best, 1e-9 * (1 + best)) << "trial " << trial;
+    EXPECT_EQ(result.iterations, 1);
+  }
+}
+
+TEST(Segmentation, OneCutHasTheMinimumEnergyWithHardBackground) {
+  expectMinimumEnergy(std::numeric_limits<double>::infinity());
+}
+
+TEST(Segmentation, OneCutHasTheMinimumEnergyWithFiniteK) {
+  expectMinimumEnergy(3.0);
+}
+
+TEST(Segmentation, HardBackgroundNeverBecomesObject) {
+  std::mt19937 random(9);
+  for (int trial = 0; trial < 50; ++trial) {
+    auto graph = std::make_shared<SurfaceGraph>(testing::randomGraph(60, 3.0, random));
+    const std::vector<std::uint8_t> foreground = testing::randomMask(60, 0.5, random);
+    const SegmentationResult result = GrabCutSolver(graph, Parameters{}).segment(foreground);
+    for (int i = 0; i < 60; ++i) {
+      if (!foreground[i]) EXPECT_EQ(result.labels[i], 0);
+    }
+  }
+}
+
+TEST(Segmentation, RefinementStopsWhenLabelsSettleOrAtTheCap) {
+  std::mt19937 random(3);
+  for (int trial = 0; trial < 30; ++trial) {
+    auto graph = std::make_shared<SurfaceGraph>(testing::randomGraph(200, 3.0, random));
+    const std::vector<std::uint8_t> foreground = testing::randomMask(200, 0.8, random);
+    Parameters parameters;
+    parameters.gamma = 0.3;  // weak smoothness: the labels keep moving for a while
+    parameters.max_iterations = 1 + trial % 4;
+    const SegmentationResult result = GrabCutSolver(graph, parameters).segment(foreground);
+    EXPECT_LE(result.iterations, parameters.max_iterations);
+    EXPECT_EQ(result.energy_per_iteration.size(), static_cast<std::size_t>(result.iterations));
+    if (result.iterations < parameters.max_iterations) EXPECT_TRUE(result.converged);
+    if (result.converged && result.iterations > 1) {
+      // Settled: the last solve changed nothing, so one iteration fewer gives the same labels.
+      Parameters fewer = parameters;
+      fewer.max_iterations = result.iterations - 1;
+      const SegmentationResult capped = GrabCutSolver(graph, fewer).segment(foreground);
+      EXPECT_FALSE(capped.converged);
+      EXPECT_EQ(capped.labels, result.labels);
+    }
+    // Foreground only shrinks: F_{t+1} is a subset of F_t.
+    for (int i = 0; i < 200; ++i) {
+      if (result.labels[i]) EXPECT_TRUE(foreground[i]);
+    }
+  }
+}
+
+TEST(Segmentation, CutFollowsTheConcaveCrease) {
+  // A floor with a raised block: faces of the block are the object, the floor inside the box
+  // is not. Built as a grid whose central 4 x 4 squares are lifted into a plateau.
+  MeshArrays mesh = testing::grid(16, 16);
+  for (auto& p : mesh.points) {
+    if (p.x() >= 6 && p.x() <= 10 && p.y() >= 6 && p.y() <= 10) p.z() = 3.0f;
+  }
+  auto graph = std::make_shared<SurfaceGraph>(buildFaceGraph(mesh));
+  std::vector<std::uint8_t> box(graph->numNodes(), 0), truth(graph->numNodes(), 0);
+  for (std::int32_t f = 0; f < graph->numNodes(); ++f) {
+    const Eigen::Vector3d& c = graph->positions[f];
+    box[f] = c.x() > 3 && c.x() < 13 && c.y() > 3 && c.y() < 13;
+    truth[f] = c.z() > 0.5;  // the plateau and its walls, up to the concave crease
+  }
+  const SegmentationResult result = GrabCutSolver(graph, Parameters{}).segment(box);
+  EXPECT_TRUE(result.converged);
+  EXPECT_EQ(result.labels, truth);
+}
+
+TEST(Segmentation, IsDeterministic) {
+  std::mt19937 random(21);
+  auto graph = std::make_shared<SurfaceGraph>(testing::randomGraph(500, 3.0, random));
+  const std::vector<std::uint8_t> foreground = testing::randomMask(500, 0.6, random);
+  Parameters parameters;
+  parameters.gamma = 1.0;
+  const SegmentationResult a = GrabCutSolver(graph, parameters).segment(foreground);
+  const SegmentationResult b = GrabCutSolver(graph, parameters).segment(foreground);
+  EXPECT_EQ(a.labels, b.labels);
+  EXPECT_EQ(a.iterations, b.iterations);
+}
+
+TEST(Segmentation, InvalidParametersAreNamed) {
+  std::mt19937 random(5);
+  auto graph = std::make_shared<SurfaceGraph>(testing::randomGraph(20, 3.0, random));
+  const std::pair<const char*, void (*)(Parameters&)> bad[] = {
+      {"sigma_u", [](Parameters& p) { p.sigma_u = 0.0; }},
+      {"filtered_sigma_u_factor", [](Parameters& p) { p.filtered_sigma_u_factor = -1.0; }},
+      {"filtered_sigma_u_factor",
+       [](Parameters& p) { p.filtered_sigma_u_factor = std::numeric_limits<double>::infinity(); }},
+      {"normal_filter_iterations", [](Parameters& p) { p.normal_filter_iterations = -1; }},
+      {"box_edge_min_span", [](Parameters& p) { p.box_edge_min_span = 0.0; }},
+      {"max_iterations", [](Parameters& p) { p.max_iterations = 0; }}};
+  for (const auto& [name, spoil] : bad) {
+    Parameters parameters;
+    spoil(parameters);
+    try {
+      GrabCutSolver solver(graph, parameters);
+      ADD_FAILURE() << name << ": accepted";
+    } catch (const Error& error) {
+      EXPECT_NE(std::string(error.what()).find(std::string("parameter ") + name), std::string::npos)
+          << error.what();
+    }
+  }
+  EXPECT_NO_THROW(GrabCutSolver(graph, Parameters{}));
+}
+
+}  // namespace
+}  // namespace grabcut3d

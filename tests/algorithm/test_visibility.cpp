@@ -1,0 +1,76 @@
+// Visibility from the box cameras: a surface hidden behind a nearer one is not visible, one
+// beside it is, and every box gets its own depth buffer.
+
+#include <gtest/gtest.h>
+
+#include "grabcut3d/algorithm/error.h"
+#include "grabcut3d/algorithm/visibility.h"
+
+namespace grabcut3d {
+namespace {
+
+// A camera at the origin looking along +z, 100 x 100 pixels, fx = fy = 100.
+BoxPrompt boxOver(double u0, double v0, double u1, double v1) {
+  BoxPrompt box;
+  box.camera.width = 100, box.camera.height = 100;
+  box.camera.fx = box.camera.fy = 100, box.camera.cx = box.camera.cy = 49.5;
+  box.rect = {u0, v0, u1, v1};
+  return box;
+}
+
+// Points on a square lattice of side `count` * `step` centred on the axis, at depth z,
+// shifted by `dx` along x.
+void addPlate(std::vector<Eigen::Vector3d>& points, double z, double dx, int count, double step) {
+  for (int i = 0; i < count; ++i)
+    for (int j = 0; j < count; ++j)
+      points.emplace_back(dx + (i - count / 2) * step, (j - count / 2) * step, z);
+}
+
+TEST(Visibility, TheNearerPlateHidesTheFarOne) {
+  std::vector<Eigen::Vector3d> points;
+  addPlate(points, 1.0, 0.0, 20, 0.02);  // 400 points, 0.4 wide at depth 1
+  addPlate(points, 2.0, 0.0, 20, 0.04);  // behind it, covering the same view
+  const std::vector<std::uint8_t> all(points.size(), 1);
+  const std::vector<std::uint8_t> visible =
+      visibleInBoxes(points, all, {boxOver(0, 0, 99, 99)}, 0.05);
+  int near = 0, far = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) (i < 400 ? near : far) += visible[i];
+  EXPECT_EQ(near, 400);
+  EXPECT_LT(far, 40);  // at most the plate edges' cells
+}
+
+TEST(Visibility, PointsBesideTheNearSurfaceOrOutsideTheBoxAreNotHidden) {
+  std::vector<Eigen::Vector3d> points;
+  addPlate(points, 1.0, -0.2, 10, 0.02);  // left half of the view
+  addPlate(points, 2.0, 0.4, 10, 0.04);   // right, farther, beside it
+  const std::vector<std::uint8_t> all(points.size(), 1);
+  std::vector<std::uint8_t> visible = visibleInBoxes(points, all, {boxOver(0, 0, 99, 99)}, 0.05);
+  for (std::size_t i = 0; i < points.size(); ++i) EXPECT_TRUE(visible[i]) << i;
+  // Only candidates count, and only inside the rectangle.
+  std::vector<std::uint8_t> some = all;
+  some[0] = 0;
+  visible = visibleInBoxes(points, some, {boxOver(0, 0, 49, 99)}, 0.05);
+  EXPECT_FALSE(visible[0]);
+  EXPECT_FALSE(visible[150]);  // on the right plate, outside the left-half rectangle
+  EXPECT_TRUE(visible[5]);
+}
+
+TEST(Visibility, AnyBoxThatSeesAPointMakesItVisible) {
+  std::vector<Eigen::Vector3d> points;
+  addPlate(points, 1.0, 0.0, 20, 0.02);
+  addPlate(points, 2.0, 0.0, 20, 0.04);
+  BoxPrompt from_behind = boxOver(0, 0, 99, 99);
+  // The same camera turned around and moved to z = 3, looking back along -z.
+  from_behind.camera.world_to_camera << -1, 0, 0, 0, 0, 1, 0, 0, 0, 0, -1, 3, 0, 0, 0, 1;
+  const std::vector<std::uint8_t> all(points.size(), 1);
+  const std::vector<std::uint8_t> visible =
+      visibleInBoxes(points, all, {boxOver(0, 0, 99, 99), from_behind}, 0.05);
+  int count = 0;
+  for (std::uint8_t v : visible) count += v;
+  EXPECT_GT(count, 780);  // near plate from the front, far plate from behind
+  EXPECT_THROW(visibleInBoxes(points, std::vector<std::uint8_t>(3, 1), {}, 0.05), Error);
+  EXPECT_THROW(visibleInBoxes(points, all, {}, -1.0), Error);
+}
+
+}  // namespace
+}  // namespace grabcut3d

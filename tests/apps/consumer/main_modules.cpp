@@ -1,0 +1,25 @@
+// Extracts an object of a generated scene through the installed libraries, one target per
+// module (grabcut3d::mesh, grabcut3d::synthetic) and the headers grabcut3d/<module>/<unit>.h.
+#include <iostream>
+
+#include <grabcut3d/mesh/grabcut3d_mesh.h>
+#include <grabcut3d/mesh/mesh_conversion.h>
+#include <grabcut3d/synthetic/synthetic_scene.h>
+
+int main() {
+  grabcut3d::SyntheticSceneSpec spec;
+  spec.target_faces = 20000;
+  const grabcut3d::SyntheticScene scene = grabcut3d::generateSyntheticScene(spec);
+  auto mesh = std::make_shared<pcl::PolygonMesh>(grabcut3d::polygonMeshFromArrays(scene.mesh));
+  grabcut3d::GrabCut3DMesh grabcut;
+  grabcut.setInputMesh(mesh);
+  grabcut.setBoxes({scene.objects[0].loose_box});
+  pcl::PointIndices faces;
+  grabcut.segment(faces);
+  std::size_t correct = 0;
+  for (int f : faces.indices) correct += scene.face_labels[f] == scene.objects[0].label;
+  std::cout << "object faces: " << faces.indices.size() << " (" << correct << " of them on the "
+            << scene.objects[0].shape << ") of " << grabcut.getResult().initial_foreground
+            << " in the box\n";
+  return correct > 0 && 2 * correct > faces.indices.size() ? 0 : 1;
+}

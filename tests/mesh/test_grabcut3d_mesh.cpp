@@ -1,0 +1,170 @@
+// The PCL-style class end to end: inputs, errors, graph reuse, and the extraction of every
+// object of generated scenes from its loose box.
+
+#include <gtest/gtest.h>
+
+#include "grabcut3d/evaluation/binary_scores.h"
+#include "grabcut3d/algorithm/error.h"
+#include "grabcut3d/mesh/grabcut3d_mesh.h"
+#include "grabcut3d/mesh/mesh_conversion.h"
+#include "grabcut3d/synthetic/synthetic_scene.h"
+#include "test_meshes.h"
+
+namespace grabcut3d {
+namespace {
+
+std::vector<std::uint8_t> objectMask(const SyntheticScene& scene, int label) {
+  std::vector<std::uint8_t> mask(scene.face_labels.size());
+  for (std::size_t f = 0; f < mask.size(); ++f) mask[f] = scene.face_labels[f] == label;
+  return mask;
+}
+
+TEST(GrabCut3DMesh, MissingInputsAreClearErrors) {
+  GrabCut3DMesh grabcut;
+  pcl::PointIndices faces;
+  EXPECT_THROW(grabcut.segment(faces), Error);  // no boxes, no mesh
+  grabcut.setBoxes({BoxPrompt{}});
+  try {
+    grabcut.segment(faces);
+    FAIL();
+  } catch (const Error& error) {
+    EXPECT_NE(std::string(error.what()).find("setInputMesh"), std::string::npos);
+  }
+  grabcut.setInputMesh(std::make_shared<pcl::PolygonMesh>());
+  EXPECT_THROW(grabcut.segment(faces), Error);  // no faces
+}
+
+class SyntheticScenes : public ::testing::TestWithParam<SyntheticSceneSpec> {};
+
+TEST_P(SyntheticScenes, EveryObjectFromItsLooseBoxReachesIou95) {
+  const SyntheticScene scene = generateSyntheticScene(GetParam());
+  auto mesh = std::make_shared<pcl::PolygonMesh>(polygonMeshFromArrays(scene.mesh));
+  GrabCut3DMesh grabcut;
+  grabcut.setInputMesh(mesh);
+  for (const SyntheticObject& object : scene.objects) {
+    grabcut.setBoxes({object.loose_box});
+    pcl::PointIndices faces;
+    grabcut.segment(faces);
+    const SegmentationResult& result = grabcut.getResult();
+    const BinaryScores scores = scoreBinary(result.labels, objectMask(scene, object.label));
+    EXPECT_GE(scores.iou(), 0.95) << "object " << object.label << " (" << object.shape
+                                  << "), iterations " << result.iterations;
+    EXPECT_EQ(faces.indices.size(), static_cast<std::size_t>(result.object_nodes));
+    // The box held more than the object: the cut did the work.
+    EXPECT_GT(result.initial_foreground, scores.true_positive + scores.false_negative);
+  }
+}
+
+// The test scenes: two sizes, two layouts (seed 2 with the back wall, seed 4 without), without
+// and with vertex noise. The parameters were chosen on other seeds (1, 3, 5: docs/parameters.md).
+std::vector<SyntheticSceneSpec> testScenes() {
+  std::vector<SyntheticSceneSpec> specs;
+  for (std::int64_t faces : {60000, 150000}) {
+    for (std::uint32_t seed : {2u, 4u}) {
+      for (double noise : {0.0, 0.1}) {
+        SyntheticSceneSpec spec;
+        spec.target_faces = faces;
+        spec.seed = seed;
+        spec.back_wall = seed == 2;
+        spec.noise = noise;
+        specs.push_back(spec);
+      }
+    }
+  }
+  return specs;
+}
+
+INSTANTIATE_TEST_SUITE_P(Generated, SyntheticScenes, ::testing::ValuesIn(testScenes()),
+                         [](const ::testing::TestParamInfo<SyntheticSceneSpec>& info) {
+                           const SyntheticSceneSpec& spec = info.param;
+                           return std::to_string(spec.target_faces) + "faces_seed" +
+                                  std::to_string(spec.seed) + "_noise" +
+                                  std::to_string(int(spec.noise * 10));
+                         });
+
+TEST(GrabCut3DMesh, InputIsReadOnceAndBothOutputsAgree) {
+  const SyntheticScene scene = generateSyntheticScene(SyntheticSceneSpec{20000, 3, 0.0, true, 4});
+  auto mesh = std::make_shared<pcl::PolygonMesh>(polygonMeshFromArrays(scene.mesh));
+  GrabCut3DMesh grabcut;
+  grabcut.setInputMesh(mesh);
+  grabcut.setBoxes({scene.objects[0].loose_box});
+  pcl::PointIndices faces;
+  grabcut.segment(faces);
+  auto has_stage = [&](const std::string& stage) {
+    for (const auto& [name, seconds] : grabcut.getResult().timings)
+      if (name == stage) return true;
+    return false;
+  };
+  EXPECT_TRUE(has_stage("ingestion"));
+  EXPECT_TRUE(has_stage("region"));
+  pcl::PolygonMesh object;
+  grabcut.segment(object);
+  EXPECT_FALSE(has_stage("ingestion"));
+  EXPECT_EQ(object.polygons.size(), faces.indices.size());
+  // The object mesh keeps only the vertices its faces use.
+  EXPECT_LT(object.cloud.width, mesh->cloud.width);
+
+  // The same through VTK polydata.
+  GrabCut3DMesh from_vtk;
+  from_vtk.setInputPolyData(polyDataFromPolygonMesh(*mesh));
+  from_vtk.setBoxes({scene.objects[0].loose_box});
+  pcl::PointIndices vtk_faces;
+  from_vtk.segment(vtk_faces);
+  EXPECT_EQ(vtk_faces.indices, faces.indices);
+}
+
+TEST_P(SyntheticScenes, BoxRegionGivesTheLabelsOfTheWholeGraph) {
+  const SyntheticScene scene = generateSyntheticScene(GetParam());
+  auto mesh = std::make_shared<pcl::PolygonMesh>(polygonMeshFromArrays(scene.mesh));
+  GrabCut3DMesh region, whole;
+  region.setInputMesh(mesh);
+  whole.setInputMesh(mesh);
+  whole.setRestrictToBoxRegion(false);
+  for (const SyntheticObject& object : scene.objects) {
+    for (const BoxPrompt& box : {object.loose_box, object.tight_box}) {
+      region.setBoxes({box});
+      whole.setBoxes({box});
+      pcl::PointIndices region_faces, whole_faces;
+      region.segment(region_faces);
+      whole.segment(whole_faces);
+      EXPECT_EQ(region_faces.indices, whole_faces.indices) << "object " << object.label;
+      EXPECT_EQ(region.getResult().iterations, whole.getResult().iterations);
+      EXPECT_DOUBLE_EQ(region.getResult().energy, whole.getResult().energy);
+      EXPECT_DOUBLE_EQ(region.getResult().weights.mean_angular,
+                       whole.getResult().weights.mean_angular);
+    }
+  }
+  // The whole graph was built once, for all the boxes.
+  EXPECT_EQ(whole.getGraph()->numNodes(), scene.mesh.numFaces());
+}
+
+TEST(GrabCut3DMesh, TwoViewsIntersect) {
+  const SyntheticScene scene = generateSyntheticScene(SyntheticSceneSpec{20000, 3, 0.0, true, 5});
+  const SyntheticObject& target = scene.objects[1];
+  // A second, much wider box from another object's camera: the intersection still holds the
+  // target, so the result must not get worse than with the target's box alone.
+  BoxPrompt wide = scene.objects[0].loose_box;
+  wide.rect = {0, 0, double(wide.camera.width), double(wide.camera.height)};
+  auto mesh = std::make_shared<pcl::PolygonMesh>(polygonMeshFromArrays(scene.mesh));
+  GrabCut3DMesh grabcut;
+  grabcut.setInputMesh(mesh);
+  pcl::PointIndices faces;
+  grabcut.setBoxes({target.loose_box});
+  grabcut.segment(faces);
+  const std::int64_t one_box_region = grabcut.getResult().initial_foreground;
+  const double one_box =
+      scoreBinary(grabcut.getResult().labels, objectMask(scene, target.label)).iou();
+  grabcut.setBoxes({target.loose_box, wide});
+  grabcut.segment(faces);
+  EXPECT_LE(grabcut.getResult().initial_foreground, one_box_region);
+  EXPECT_GE(scoreBinary(grabcut.getResult().labels, objectMask(scene, target.label)).iou(),
+            one_box - 1e-9);
+  // Boxes around two different objects: the intersection holds neither.
+  grabcut.setBoxes({scene.objects[0].tight_box, scene.objects[2].tight_box});
+  grabcut.segment(faces);
+  EXPECT_LT(grabcut.getResult().object_nodes,
+            0.5 * std::count(scene.face_labels.begin(), scene.face_labels.end(), 1));
+}
+
+}  // namespace
+}  // namespace grabcut3d
