@@ -72,7 +72,7 @@ using DijkstraGraph =
 
 BaselineResult runBaseline(vtkPolyData* mesh, const std::vector<BoxPrompt>& boxes,
                            const Parameters& parameters) {
-  if (!std::isinf(parameters.hard_background_cost)) {
+  if (!std::isinf(parameters.energy.hard_background_cost)) {
     throw std::invalid_argument("baseline: needs hard background (infinite K)");
   }
   BaselineResult result;
@@ -157,11 +157,12 @@ BaselineResult runBaseline(vtkPolyData* mesh, const std::vector<BoxPrompt>& boxe
   }
   const double mean_geodesic = normalising > 0 ? geodesic_sum / double(normalising) : 0.0;
   const double mean_angular = normalising > 0 ? angular_sum / double(normalising) : 0.0;
-  const double geodesic_scale = mean_geodesic > 0.0 ? parameters.alpha / mean_geodesic : 0.0;
-  const double angular_scale = mean_angular > 0.0 ? (1.0 - parameters.alpha) / mean_angular : 0.0;
+  const double geodesic_scale = mean_geodesic > 0.0 ? parameters.energy.alpha / mean_geodesic : 0.0;
+  const double angular_scale =
+      mean_angular > 0.0 ? (1.0 - parameters.energy.alpha) / mean_angular : 0.0;
   for (std::size_t k = 0; k < m; ++k) {
     distance[k] = geodesic_scale * links[k].geodesic + angular_scale * angular[k];
-    smoothness[k] = std::exp(-distance[k] / parameters.sigma_v);
+    smoothness[k] = std::exp(-distance[k] / parameters.energy.sigma_v);
   }
   angular = {};
   result.timings.emplace_back("weights", watch.lap());
@@ -210,7 +211,7 @@ BaselineResult runBaseline(vtkPolyData* mesh, const std::vector<BoxPrompt>& boxe
     const double mean = count > 0 ? sum / double(count) : 0.0;
     for (std::size_t v = 0; v < nf; ++v) {
       const double normalised = g[v] == kInfinity ? kInfinity : (mean > 0 ? g[v] / mean : 0);
-      background_cost[face_of[v]] = 1.0 - std::exp(-normalised / parameters.sigma_u);
+      background_cost[face_of[v]] = 1.0 - std::exp(-normalised / parameters.energy.sigma_u);
     }
     data_seconds += watch.lap();
 
@@ -221,7 +222,7 @@ BaselineResult runBaseline(vtkPolyData* mesh, const std::vector<BoxPrompt>& boxe
       double sink = 0.0;
       for (std::int64_t k = offsets[f]; k < offsets[f + 1]; ++k) {
         const std::int32_t j = links[k].neighbour;
-        const double capacity = parameters.gamma * smoothness[k];
+        const double capacity = parameters.energy.gamma * smoothness[k];
         if (!foreground[j]) {
           sink += capacity;
         } else if (f < j) {
@@ -241,7 +242,7 @@ BaselineResult runBaseline(vtkPolyData* mesh, const std::vector<BoxPrompt>& boxe
 
     // component filter: the object's connected part that the data term holds most strongly
     // (largest sum of U(0) = 1 - exp(-G / sigma_u)), as GrabCutSolver applies keepLargestComponent.
-    if (parameters.keep_largest_component) {
+    if (parameters.component_filter.enabled) {
       std::vector<std::int32_t> component(n, -1), queue;
       std::int32_t best = -1, components = 0;
       double best_area = -1.0;

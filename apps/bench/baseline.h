@@ -37,7 +37,7 @@ struct BaselineResult {
 ///    boost::boykov_kolmogorov_max_flow and its colours read back; component_filter = the
 ///    connected part of the object with the largest sum of U(0) over its faces (what
 ///    GrabCutSolver passes to grabcut3d::keepLargestComponent), when
-///    Parameters::keep_largest_component is set; F := the labels; stop when they are unchanged
+///    Parameters::ComponentFilter::enabled is set; F := the labels; stop when they are unchanged
 ///    or after max_iterations solves;
 ///  - output: the object's face indices.
 /// Needs hard background (infinite hard_background_cost), as the default parameters have.

@@ -26,38 +26,7 @@ FlowNetworkData firstIterationNetwork(const MeshArrays& mesh,
   const EdgeWeights weights = computeEdgeWeights(graph, parameters, foreground);
   const DataTerm data = computeDataTerm(graph, weights, foreground, parameters);
 
-  // The mapping of segmentation.cpp's FlowNetwork (hard background: F only).
-  FlowNetworkData network;
-  const std::int32_t n = graph.numNodes();
-  std::vector<int> flow_node(n, -1);
-  for (std::int32_t i = 0; i < n; ++i) {
-    if (foreground[i]) flow_node[i] = network.nodes++;
-  }
-  network.source.assign(network.nodes, 0.0);
-  network.sink.assign(network.nodes, 0.0);
-  for (std::int32_t i = 0; i < n; ++i) {
-    if (flow_node[i] < 0) continue;
-    for (std::int64_t k = graph.offsets[i]; k < graph.offsets[i + 1]; ++k) {
-      const std::int32_t j = graph.neighbors[k];
-      const double capacity = parameters.gamma * weights.smoothness[k];
-      if (flow_node[j] < 0) {
-        network.sink[flow_node[i]] += capacity;
-      } else if (i < j) {
-        network.tail.push_back(flow_node[i]);
-        network.head.push_back(flow_node[j]);
-        network.capacity.push_back(capacity);
-      }
-    }
-    network.source[flow_node[i]] = data.background_cost[i];
-  }
-  network.warm_downhill.assign(network.nodes, -1);
-  for (auto i = data.settle_order.rbegin(); i != data.settle_order.rend(); ++i) {
-    const int v = flow_node[*i], toward = data.toward_background[*i];
-    if (v < 0) continue;
-    network.warm_order.push_back(v);
-    if (toward >= 0) network.warm_downhill[v] = flow_node[toward];
-  }
-  return network;
+  return FlowNetwork(graph, weights, foreground, parameters.energy).arrays(data, foreground);
 }
 
 namespace {

@@ -6,23 +6,17 @@
 #include <vector>
 
 #include "grabcut3d/algorithm/box_prompt.h"
+#include "grabcut3d/algorithm/flow_network.h"
 #include "grabcut3d/algorithm/mesh_graph.h"
 #include "grabcut3d/algorithm/parameters.h"
 
 namespace grabcut3d::bench {
 
-/// The flow network of the first refinement iteration, as GrabCutSolver builds it: one node per
-/// face of the initial foreground F (box region graph), an edge per link inside F with capacity
-/// gamma * exp(-D / sigma_v) both ways, source capacity U(0) of the data term, sink capacity the
-/// sum of the links into B. `warm_order` / `warm_downhill` are the data term's shortest-path
-/// forest mapped to flow nodes, exactly as segmentation.cpp passes it to MaxFlow::setWarmStart.
-struct FlowNetworkData {
-  int nodes = 0;
-  std::vector<int> tail, head;
-  std::vector<double> capacity;
-  std::vector<double> source, sink;
-  std::vector<int> warm_order, warm_downhill;
-};
+/// The flow network of the first refinement iteration, as GrabCutSolver builds it
+/// (FlowNetwork::arrays): one node per face of the initial foreground F (box region graph), an
+/// edge per link inside F, source capacity U(0) of the data term, sink capacity the sum of the
+/// links into B, and the data term's warm start.
+using FlowNetworkData = FlowNetworkArrays;
 
 FlowNetworkData firstIterationNetwork(const MeshArrays& mesh,
                                       const std::vector<Eigen::Vector3d>& centroids,

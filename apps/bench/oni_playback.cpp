@@ -12,9 +12,9 @@
 #include <pcl/io/openni2_grabber.h>
 
 #include "grabcut3d/algorithm/error.h"
-#include "grabcut3d/io/mesh_io.h"
-#include "grabcut3d/cloud/oni_recording.h"
 #include "grabcut3d/algorithm/stopwatch.h"
+#include "grabcut3d/cloud/oni_recording.h"
+#include "grabcut3d/io/mesh_io.h"
 #include "report.h"
 
 namespace grabcut3d::bench {

@@ -9,10 +9,10 @@
 #include <pcl/io/ply_io.h>
 
 #include "grabcut3d/algorithm/error.h"
-#include "grabcut3d/io/mesh_io.h"
-#include "grabcut3d/mesh/mesh_conversion.h"
-#include "grabcut3d/io/ply_reader.h"
 #include "grabcut3d/algorithm/stopwatch.h"
+#include "grabcut3d/io/mesh_io.h"
+#include "grabcut3d/io/ply_reader.h"
+#include "grabcut3d/mesh/mesh_conversion.h"
 #include "grabcut3d/synthetic/synthetic_scene.h"
 #include "measure.h"
 #include "report.h"

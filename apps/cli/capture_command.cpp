@@ -17,17 +17,17 @@
 
 #include "commands.h"
 #include "frame_image.h"
-#include "grabcut3d/cloud/cloud_io.h"
 #include "grabcut3d/algorithm/error.h"
+#include "grabcut3d/algorithm/stopwatch.h"
+#include "grabcut3d/cloud/cloud_io.h"
 #include "grabcut3d/cloud/frame_camera.h"
-#include "grabcut3d/mesh/grabcut3d_mesh.h"
-#include "grabcut3d/io/mesh_io.h"
-#include "grabcut3d/evaluation/label_transfer.h"
-#include "grabcut3d/mesh/mesh_conversion.h"
 #include "grabcut3d/cloud/oni_recording.h"
 #include "grabcut3d/cloud/organized_mesh.h"
+#include "grabcut3d/evaluation/label_transfer.h"
 #include "grabcut3d/evaluation/prompt_protocol.h"
-#include "grabcut3d/algorithm/stopwatch.h"
+#include "grabcut3d/io/mesh_io.h"
+#include "grabcut3d/mesh/grabcut3d_mesh.h"
+#include "grabcut3d/mesh/mesh_conversion.h"
 
 namespace grabcut3d::cli {
 
@@ -195,13 +195,14 @@ int runCapture(const std::vector<std::string>& arguments) {
       "frame", po::value(&frame_number), "the frame to process (default 0)")(
       "all", po::bool_switch(&all), "every frame, following the object")(
       "output", po::value(&folder)->required(), "output folder (created if missing)")(
-      "gamma", po::value(&parameters.gamma)->default_value(parameters.gamma), "smoothness weight")(
-      "sigma-v", po::value(&parameters.sigma_v)->default_value(parameters.sigma_v),
-      "smoothness scale")("sigma-u",
-                          po::value(&parameters.sigma_u)->default_value(parameters.sigma_u),
-                          "data term scale")(
+      "gamma", po::value(&parameters.energy.gamma)->default_value(parameters.energy.gamma),
+      "smoothness weight")(
+      "sigma-v", po::value(&parameters.energy.sigma_v)->default_value(parameters.energy.sigma_v),
+      "smoothness scale")(
+      "sigma-u", po::value(&parameters.energy.sigma_u)->default_value(parameters.energy.sigma_u),
+      "data term scale")(
       "colour-weight",
-      po::value(&parameters.colour_weight)->default_value(parameters.colour_weight),
+      po::value(&parameters.colour.weight)->default_value(parameters.colour.weight),
       "weight of the colour term (0 = off; needs vertex colours)");
   if (!parseArguments(options, arguments)) return 0;
   validateParameters(parameters);

@@ -10,12 +10,12 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
-#include "grabcut3d/cloud/cloud_io.h"
 #include "grabcut3d/algorithm/error.h"
-#include "grabcut3d/io/mesh_io.h"
-#include "grabcut3d/mesh/mesh_conversion.h"
+#include "grabcut3d/cloud/cloud_io.h"
 #include "grabcut3d/cloud/oni_recording.h"
+#include "grabcut3d/io/mesh_io.h"
 #include "grabcut3d/io/prompt_io.h"
+#include "grabcut3d/mesh/mesh_conversion.h"
 #include "grabcut3d/synthetic/synthetic_frame.h"
 #include "grabcut3d/synthetic/synthetic_scene.h"
 

@@ -11,8 +11,8 @@
 #include "commands.h"
 #include "grabcut3d/algorithm/error.h"
 #include "grabcut3d/io/mesh_io.h"
-#include "grabcut3d/mesh/mesh_conversion.h"
 #include "grabcut3d/io/prompt_io.h"
+#include "grabcut3d/mesh/mesh_conversion.h"
 #include "grabcut3d/viewer/scene_view.h"
 
 namespace grabcut3d::cli {

@@ -8,12 +8,12 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
-#include "grabcut3d/evaluation/binary_scores.h"
 #include "grabcut3d/algorithm/error.h"
-#include "grabcut3d/mesh/grabcut3d_mesh.h"
+#include "grabcut3d/algorithm/stopwatch.h"
+#include "grabcut3d/evaluation/binary_scores.h"
 #include "grabcut3d/io/mesh_io.h"
 #include "grabcut3d/io/prompt_io.h"
-#include "grabcut3d/algorithm/stopwatch.h"
+#include "grabcut3d/mesh/grabcut3d_mesh.h"
 
 namespace grabcut3d::cli {
 
@@ -37,19 +37,20 @@ int runSegment(const std::vector<std::string>& arguments) {
       "report", po::value(&report_path), "output: JSON report (counts, energy, timings)")(
       "truth", po::value(&truth_path), "per-face ground-truth ids: print the IoU")(
       "object", po::value(&truth_object)->default_value(1), "the id of the object in --truth")(
-      "gamma", po::value(&parameters.gamma)->default_value(parameters.gamma), "smoothness weight")(
-      "sigma-v", po::value(&parameters.sigma_v)->default_value(parameters.sigma_v),
-      "smoothness scale")("sigma-u",
-                          po::value(&parameters.sigma_u)->default_value(parameters.sigma_u),
-                          "data term scale")(
+      "gamma", po::value(&parameters.energy.gamma)->default_value(parameters.energy.gamma),
+      "smoothness weight")(
+      "sigma-v", po::value(&parameters.energy.sigma_v)->default_value(parameters.energy.sigma_v),
+      "smoothness scale")(
+      "sigma-u", po::value(&parameters.energy.sigma_u)->default_value(parameters.energy.sigma_u),
+      "data term scale")(
       "max-iterations",
       po::value(&parameters.max_iterations)->default_value(parameters.max_iterations),
       "cap on refinement iterations")(
       "colour-weight",
-      po::value(&parameters.colour_weight)->default_value(parameters.colour_weight),
+      po::value(&parameters.colour.weight)->default_value(parameters.colour.weight),
       "weight of the colour term (0 = off; needs vertex colours)")(
       "click-radius",
-      po::value(&parameters.click_radius_links)->default_value(parameters.click_radius_links),
+      po::value(&parameters.clicks.radius_links)->default_value(parameters.clicks.radius_links),
       "radius of a click's disc, in median link lengths");
   if (!parseArguments(options, arguments)) return 0;
   validateParameters(parameters);
@@ -58,7 +59,7 @@ int runSegment(const std::vector<std::string>& arguments) {
   for (const std::string* path : {&labels_path, &output_path, &report_path}) {
     if (!path->empty()) requireWritableFilePath(*path);
   }
-  const Prompt prompt = readPromptWithClicks(prompt_path);
+  const PromptFile prompt = readPromptWithClicks(prompt_path);
   const std::vector<BoxPrompt>& boxes = prompt.boxes;
   Stopwatch watch;
   auto mesh = std::make_shared<pcl::PolygonMesh>(loadMesh(mesh_path));
@@ -105,7 +106,7 @@ int runSegment(const std::vector<std::string>& arguments) {
                            {"object_faces", result.object_nodes},
                            {"iterations", result.iterations},
                            {"converged", result.converged},
-                           {"colour_weight", parameters.colour_weight},
+                           {"colour_weight", parameters.colour.weight},
                            {"colour_active", result.colour_active},
                            {"energy", result.energy},
                            {"energy_per_iteration", result.energy_per_iteration},
@@ -130,7 +131,7 @@ int runSegment(const std::vector<std::string>& arguments) {
             << (prompt.clicks.empty() ? "" : ", clicks: " + std::to_string(prompt.clicks.size()))
             << ", object: " << result.object_nodes << ", iterations: " << result.iterations
             << (result.converged ? "" : " (cap reached)") << "\n";
-  if (parameters.colour_weight > 0.0 && !result.colour_active)
+  if (parameters.colour.weight > 0.0 && !result.colour_active)
     std::cout << "note: the colour term stayed off: " << mesh_path
               << " has no vertex colours (rgb / rgba), or nothing lies around the box(es)\n";
   if (!prompt.clicks.empty()) {

@@ -7,11 +7,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "grabcut3d/evaluation/click_simulation.h"
-#include "grabcut3d/io/mesh_io.h"
-#include "grabcut3d/evaluation/label_transfer.h"
-#include "grabcut3d/mesh/mesh_view.h"
 #include "grabcut3d/algorithm/segmentation.h"
+#include "grabcut3d/evaluation/click_simulation.h"
+#include "grabcut3d/evaluation/label_transfer.h"
+#include "grabcut3d/io/mesh_io.h"
+#include "grabcut3d/mesh/mesh_view.h"
 
 namespace grabcut3d::eval {
 
@@ -41,7 +41,8 @@ ClickCaseRow runClickProtocol(const Case& c, const Parameters& parameters, int m
     const GrabCutSolver solver(scene.graph, parameters);
     const std::vector<std::uint8_t> inside = insideAllFrusta(graph.positions, c.box);
     std::vector<ClickSeed> seeds;
-    std::vector<std::uint8_t> labels = solver.segment(inside, c.box, seeds).labels;
+    std::vector<std::uint8_t> labels =
+        solver.segment(Prompt::ofForeground(inside, c.box, seeds)).labels;
     row.iou.push_back(score(labels));
     for (int k = 0; k < max_clicks; ++k) {
       const SimulatedClick next = largestErrorCentre(graph, labels, truth);
@@ -52,7 +53,7 @@ ClickCaseRow runClickProtocol(const Case& c, const Parameters& parameters, int m
         row.kinds += next.object ? (click ? "+" : "P") : (click ? "-" : "M");
         seeds.push_back({next.node, next.object});
         ++row.clicks;
-        labels = solver.segment(inside, c.box, seeds).labels;
+        labels = solver.segment(Prompt::ofForeground(inside, c.box, seeds)).labels;
       }
       row.iou.push_back(score(labels));
     }

@@ -16,12 +16,12 @@
 
 #include "click_protocol.h"
 #include "command_line.h"
-#include "grabcut3d/evaluation/binary_scores.h"
 #include "grabcut3d/algorithm/error.h"
-#include "grabcut3d/io/mesh_io.h"
+#include "grabcut3d/evaluation/binary_scores.h"
 #include "grabcut3d/evaluation/label_transfer.h"
 #include "grabcut3d/evaluation/prompt_protocol.h"
 #include "grabcut3d/evaluation/segmentation_comparison.h"
+#include "grabcut3d/io/mesh_io.h"
 #include "methods.h"
 #include "report.h"
 #include "suites.h"
@@ -59,7 +59,7 @@ std::vector<NamedMethod> protocolMethods(const std::string& suite, const Learned
   Parameters one_iteration;
   one_iteration.max_iterations = 1;
   Parameters paper;  // the paper's method: no component filter
-  paper.keep_largest_component = false;
+  paper.component_filter.enabled = false;
   std::vector<NamedMethod> methods = {{"box_only", boxOnly()},
                                       {"grabcut3d", grabcut3dMethod(Parameters())},
                                       {"grabcut3d_one_iteration", grabcut3dMethod(one_iteration)},
@@ -70,12 +70,14 @@ std::vector<NamedMethod> protocolMethods(const std::string& suite, const Learned
   if (ablation) {
     // Each idea beyond the paper switched off on its own.
     const std::pair<const char*, void (*)(Parameters&)> switched_off[] = {
-        {"grabcut3d_without_visibility", [](Parameters& p) { p.hidden_part_weight = 1.0; }},
-        {"grabcut3d_without_hole_bridge", [](Parameters& p) { p.hole_bridge_links = 0.0; }},
-        {"grabcut3d_without_normal_filter", [](Parameters& p) { p.normal_filter_iterations = 0; }},
-        {"grabcut3d_without_box_edge", [](Parameters& p) { p.box_edge_max_distance = 0.0; }},
+        {"grabcut3d_without_visibility",
+         [](Parameters& p) { p.component_filter.hidden_part_weight = 1.0; }},
+        {"grabcut3d_without_hole_bridge",
+         [](Parameters& p) { p.component_filter.hole_bridge_links = 0.0; }},
+        {"grabcut3d_without_normal_filter", [](Parameters& p) { p.normal_filter.iterations = 0; }},
+        {"grabcut3d_without_box_edge", [](Parameters& p) { p.box_edge.max_distance = 0.0; }},
         {"grabcut3d_without_filtered_sigma_u",
-         [](Parameters& p) { p.filtered_sigma_u_factor = 1.0; }}};
+         [](Parameters& p) { p.energy.filtered_sigma_u_factor = 1.0; }}};
     for (const auto& [name, switch_off] : switched_off) {
       Parameters parameters;
       switch_off(parameters);
@@ -84,7 +86,7 @@ std::vector<NamedMethod> protocolMethods(const std::string& suite, const Learned
   }
   if (suite == "osd") {  // the suite with colour
     Parameters colour;   // the colour term at the weight the OSD learn frames chose
-    colour.colour_weight = kColourWeight;
+    colour.colour.weight = kColourWeight;
     methods.push_back({"grabcut3d_colour", grabcut3dMethod(colour)});
     methods.push_back({"pcl_grabcut", pclGrabCut(GrabCutOptions())});
     GrabCutOptions textbook;
@@ -101,7 +103,7 @@ std::vector<NamedMethod> sweepMethods() {
     for (double sigma_u : {0.5, 1.0, 2.0, 4.0})
       for (double sigma_v : {0.5, 1.0, 2.0, 4.0}) {
         Parameters p;
-        p.gamma = gamma, p.sigma_u = sigma_u, p.sigma_v = sigma_v;
+        p.energy.gamma = gamma, p.energy.sigma_u = sigma_u, p.energy.sigma_v = sigma_v;
         std::ostringstream name;
         name << "grabcut3d gamma=" << gamma << " sigma_u=" << sigma_u << " sigma_v=" << sigma_v;
         methods.push_back({name.str(), grabcut3dMethod(p)});
@@ -162,8 +164,8 @@ struct Evaluator {
     if (!digest) return;
     std::int64_t count = 0;
     for (std::uint8_t label : labels) count += label ? 1 : 0;
-    *digest << what << " " << labels.size() << " " << count << " " << std::hex
-            << labelHash(labels) << std::dec << "\n";
+    *digest << what << " " << labels.size() << " " << count << " " << std::hex << labelHash(labels)
+            << std::dec << "\n";
   }
 
   // Runs one method on one prompt of one case; returns the scoring mask (empty on error).
@@ -269,16 +271,16 @@ int main(int argc, char** argv) try {
       "clicks", po::value(&clicks)->implicit_value(5),
       "synthetic, osd: also the corrective-click protocol, up to N clicks (default 5) after "
       "the box")("click-radius",
-                 po::value(&click_parameters.click_radius_links)
-                     ->default_value(click_parameters.click_radius_links),
+                 po::value(&click_parameters.clicks.radius_links)
+                     ->default_value(click_parameters.clicks.radius_links),
                  "with --clicks: the click disc's radius in median link lengths")(
       "click-crease",
-      po::value(&click_parameters.click_disc_max_distance)
-          ->default_value(click_parameters.click_disc_max_distance),
+      po::value(&click_parameters.clicks.disc_max_distance)
+          ->default_value(click_parameters.clicks.disc_max_distance),
       "with --clicks: a disc does not cross links of distance D above this (inf: it does)")(
       "click-background-reach",
-      po::value(&click_parameters.click_background_reach)
-          ->default_value(click_parameters.click_background_reach),
+      po::value(&click_parameters.clicks.background_reach)
+          ->default_value(click_parameters.clicks.background_reach),
       "with --clicks: the reach of a background click's evidence (0: constraints only)")(
       "mincut-radius",
       po::value(&learned.mincut.radius_factor)->default_value(learned.mincut.radius_factor),
@@ -295,21 +297,23 @@ int main(int argc, char** argv) try {
   // Any of these makes grabcut3d_given: ours with the given values, the library's for the rest.
   po::options_description ours_options(
       "grabcut3d_given (ours with these values, default the library's)");
-  ours_options.add_options()("gamma", po::value(&learned.ours.gamma), "gamma")(
-      "sigma-u", po::value(&learned.ours.sigma_u), "sigma_u")(
-      "filtered-sigma-u", po::value(&learned.ours.filtered_sigma_u_factor),
+  ours_options.add_options()("gamma", po::value(&learned.ours.energy.gamma), "gamma")(
+      "sigma-u", po::value(&learned.ours.energy.sigma_u), "sigma_u")(
+      "filtered-sigma-u", po::value(&learned.ours.energy.filtered_sigma_u_factor),
       "filtered_sigma_u_factor (1 = sigma_u everywhere)")(
-      "sigma-v", po::value(&learned.ours.sigma_v), "sigma_v")(
-      "hole-bridge", po::value(&learned.ours.hole_bridge_links), "hole_bridge_links")(
-      "max-iterations", po::value(&learned.ours.max_iterations), "max_iterations")(
-      "hidden-weight", po::value(&learned.ours.hidden_part_weight), "hidden_part_weight")(
-      "colour-weight", po::value(&learned.ours.colour_weight), "colour_weight (0 = off)")(
-      "normal-filter", po::value(&learned.ours.normal_filter_iterations),
+      "sigma-v", po::value(&learned.ours.energy.sigma_v), "sigma_v")(
+      "hole-bridge", po::value(&learned.ours.component_filter.hole_bridge_links),
+      "hole_bridge_links")("max-iterations", po::value(&learned.ours.max_iterations),
+                           "max_iterations")(
+      "hidden-weight", po::value(&learned.ours.component_filter.hidden_part_weight),
+      "hidden_part_weight")("colour-weight", po::value(&learned.ours.colour.weight),
+                            "colour_weight (0 = off)")(
+      "normal-filter", po::value(&learned.ours.normal_filter.iterations),
       "normal_filter_iterations (0 = off)")(
-      "normal-filter-sigma", po::value(&learned.ours.normal_filter_sigma), "normal_filter_sigma")(
-      "box-edge", po::value(&learned.ours.box_edge_max_distance),
+      "normal-filter-sigma", po::value(&learned.ours.normal_filter.sigma), "normal_filter_sigma")(
+      "box-edge", po::value(&learned.ours.box_edge.max_distance),
       "box_edge_max_distance (0 = off)")(
-      "box-edge-span", po::value(&learned.ours.box_edge_min_span), "box_edge_min_span");
+      "box-edge-span", po::value(&learned.ours.box_edge.min_span), "box_edge_min_span");
   options.add(ours_options);
   const std::optional<po::variables_map> parsed = apps::parseArguments(options, argc, argv);
   if (!parsed) return 0;

@@ -12,7 +12,7 @@ Method boxOnly() {
 Method grabcut3dMethod(const Parameters& parameters) {
   return [parameters](const Scene& scene, const std::vector<BoxPrompt>& boxes) {
     const GrabCutSolver solver(scene.graph, parameters);
-    return Prediction{solver.segment(boxes).labels, {}};
+    return Prediction{solver.segment(Prompt::ofBoxes(boxes)).labels, {}};
   };
 }
 

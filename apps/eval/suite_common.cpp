@@ -1,5 +1,5 @@
-#include "grabcut3d/mesh/mesh_colours.h"
 #include "grabcut3d/algorithm/mesh_graph.h"
+#include "grabcut3d/mesh/mesh_colours.h"
 #include "suites.h"
 
 namespace grabcut3d::eval {

@@ -8,9 +8,9 @@
 
 #include "grabcut3d/algorithm/error.h"
 #include "grabcut3d/cloud/frame_camera.h"
-#include "grabcut3d/io/mesh_io.h"
 #include "grabcut3d/cloud/organized_mesh.h"
 #include "grabcut3d/evaluation/prompt_protocol.h"
+#include "grabcut3d/io/mesh_io.h"
 #include "suites.h"
 
 namespace grabcut3d::eval {
@@ -44,7 +44,7 @@ std::vector<Case> loadFrame(const std::string& path) {
   } catch (const Error& error) {
     throw Error(path + ": " + error.what());
   }
-  // The frame's colours, for the colour term (Parameters::colour_weight).
+  // The frame's colours, for the colour term (Parameters::Colour::weight).
   std::vector<Eigen::Vector3f> colours(n);
   for (std::size_t i = 0; i < n; ++i)
     colours[i] = Eigen::Vector3f(labelled[i].r, labelled[i].g, labelled[i].b) / 255.0f;

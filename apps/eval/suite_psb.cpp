@@ -5,8 +5,8 @@
 #include <sstream>
 
 #include "grabcut3d/algorithm/error.h"
-#include "grabcut3d/io/mesh_io.h"
 #include "grabcut3d/evaluation/prompt_protocol.h"
+#include "grabcut3d/io/mesh_io.h"
 #include "suites.h"
 
 namespace grabcut3d::eval {

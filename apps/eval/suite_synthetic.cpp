@@ -5,10 +5,10 @@
 #include <nlohmann/json.hpp>
 
 #include "grabcut3d/algorithm/error.h"
-#include "grabcut3d/io/mesh_io.h"
-#include "grabcut3d/mesh/mesh_conversion.h"
-#include "grabcut3d/io/prompt_io.h"
 #include "grabcut3d/evaluation/prompt_protocol.h"
+#include "grabcut3d/io/mesh_io.h"
+#include "grabcut3d/io/prompt_io.h"
+#include "grabcut3d/mesh/mesh_conversion.h"
 #include "suites.h"
 
 namespace grabcut3d::eval {

@@ -9,10 +9,10 @@
 #include <boost/program_options.hpp>
 
 #include "command_line.h"
-#include "grabcut3d/evaluation/binary_scores.h"
 #include "grabcut3d/algorithm/error.h"
 #include "grabcut3d/algorithm/mesh_graph.h"
 #include "grabcut3d/algorithm/segmentation.h"
+#include "grabcut3d/evaluation/binary_scores.h"
 #include "grabcut3d/synthetic/synthetic_scene.h"
 
 namespace po = boost::program_options;
@@ -46,7 +46,7 @@ struct SceneCase {
 int main(int argc, char** argv) try {
   std::string faces_list = "30000,100000,300000", seed_list = "1,3,5", noise_list = "0,0.1,0.3";
   std::string sigma_v_list = "0.5,0.75,1,1.5", sigma_u_list = "1",
-              gamma_list = std::to_string(Parameters().gamma);
+              gamma_list = std::to_string(Parameters().energy.gamma);
   bool no_filter = false;
   po::options_description options(
       "usage: grabcut3d_sweep [--faces LIST] [--seeds LIST] [--noise LIST] [--sigma-v LIST] "
@@ -85,17 +85,16 @@ int main(int argc, char** argv) try {
     for (double sigma_v : parseList<double>(sigma_v_list, "sigma-v")) {
       for (double sigma_u : parseList<double>(sigma_u_list, "sigma-u")) {
         Parameters parameters;
-        parameters.gamma = gamma;
-        parameters.sigma_v = sigma_v;
-        parameters.sigma_u = sigma_u;
-        parameters.keep_largest_component = !no_filter;
+        parameters.energy.gamma = gamma;
+        parameters.energy.sigma_v = sigma_v;
+        parameters.energy.sigma_u = sigma_u;
+        parameters.component_filter.enabled = !no_filter;
         double sum = 0, worst = 1;
         int count = 0, below = 0;
         for (const SceneCase& c : cases) {
           const GrabCutSolver solver(c.graph, parameters);
           for (const SyntheticObject& object : c.scene.objects) {
-            const SegmentationResult result =
-                solver.segment(std::vector<BoxPrompt>{object.loose_box});
+            const SegmentationResult result = solver.segment(Prompt::ofBoxes({object.loose_box}));
             std::vector<std::uint8_t> truth(c.scene.face_labels.size());
             for (std::size_t f = 0; f < truth.size(); ++f)
               truth[f] = c.scene.face_labels[f] == object.label;

@@ -22,10 +22,10 @@
 #include "box_style.h"
 #include "command_line.h"
 #include "grabcut3d/algorithm/error.h"
-#include "grabcut3d/mesh/grabcut3d_mesh.h"
 #include "grabcut3d/io/mesh_io.h"
-#include "grabcut3d/mesh/mesh_conversion.h"
 #include "grabcut3d/io/prompt_io.h"
+#include "grabcut3d/mesh/grabcut3d_mesh.h"
+#include "grabcut3d/mesh/mesh_conversion.h"
 #include "grabcut3d/viewer/scene_view.h"
 #include "grabcut3d/viewer/vtk_camera.h"
 
@@ -373,7 +373,7 @@ int run(int argc, char** argv) {
   std::vector<BoxPrompt> boxes, view_boxes;
   std::vector<Click> clicks;
   if (!prompt_path.empty()) {
-    Prompt prompt = readPromptWithClicks(prompt_path);
+    PromptFile prompt = readPromptWithClicks(prompt_path);
     boxes = std::move(prompt.boxes);
     clicks = std::move(prompt.clicks);
   }

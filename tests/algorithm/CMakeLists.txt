@@ -11,11 +11,13 @@ grabcut3d_add_test(test_algorithm
     test_component_filter.cpp
     test_data_term.cpp
     test_edge_weights.cpp
+    test_flow_network.cpp
     test_large_page_allocator.cpp
     test_max_flow.cpp
     test_mesh_graph.cpp
     test_normal_filter.cpp
     test_segmentation.cpp
+    test_stage_timer.cpp
     test_visibility.cpp
   LIBS grabcut3d::algorithm Boost::headers)
 

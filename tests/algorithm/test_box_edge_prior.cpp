@@ -125,5 +125,28 @@ TEST(BoxEdgePrior, BoxSpanAndTheRefusal) {
                Error);
 }
 
+// The prior as a stage: without boxes or at distance 0 it passes the labels through; with them
+// it is dropSurfaceCrossingTheBox.
+TEST(BoxEdgePrior, TheStageIsTheDropWhereActive) {
+  const Scene scene({10.0});
+  const auto labels = scene.where(5.0, 15.0);
+  const std::vector<BoxPrompt> boxes = {boxAboveTheGrid()}, none;
+  Parameters::BoxEdge parameters;
+  const BoxEdgePrior active(scene.graph, scene.weights, scene.inside, boxes, parameters, {});
+  EXPECT_TRUE(active.active());
+  EXPECT_EQ(active.apply(labels),
+            dropSurfaceCrossingTheBox(scene.graph, scene.weights, scene.inside, labels, boxes,
+                                      parameters.max_distance, parameters.min_span));
+  EXPECT_FALSE(
+      BoxEdgePrior(scene.graph, scene.weights, scene.inside, none, parameters, {}).active());
+  EXPECT_EQ(
+      BoxEdgePrior(scene.graph, scene.weights, scene.inside, none, parameters, {}).apply(labels),
+      labels);
+  parameters.max_distance = 0.0;
+  EXPECT_EQ(
+      BoxEdgePrior(scene.graph, scene.weights, scene.inside, boxes, parameters, {}).apply(labels),
+      labels);
+}
+
 }  // namespace
 }  // namespace grabcut3d

@@ -10,13 +10,13 @@
 #include <optional>
 #include <random>
 
-#include "test_cameras.h"
 #include "grabcut3d/algorithm/click_prompt.h"
 #include "grabcut3d/algorithm/component_filter.h"
 #include "grabcut3d/algorithm/error.h"
-#include "grabcut3d/algorithm/segmentation.h"
 #include "grabcut3d/algorithm/geodesic.h"
+#include "grabcut3d/algorithm/segmentation.h"
 #include "random_graphs.h"
+#include "test_cameras.h"
 #include "test_meshes.h"
 
 namespace grabcut3d {
@@ -69,12 +69,12 @@ TEST(ClickPrompt, ConstraintsLetTheClickedFaceKeepItsLabel) {
   // Two neighbouring clicks whose discs overlap: the later disc wins the overlap, but each
   // clicked face keeps its own click's label.
   const std::int32_t a = 100, b = 101;
-  const std::vector<std::int8_t> label = clickConstraints(graph, {{a, true}, {b, false}}, 3.0);
-  EXPECT_EQ(label[a], 1);
-  EXPECT_EQ(label[b], 0);
+  const NodeConstraints label = clickConstraints(graph, {{a, true}, {b, false}}, 3.0);
+  EXPECT_EQ(label[a], Constraint::Object);
+  EXPECT_EQ(label[b], Constraint::Background);
   for (std::int32_t i : geodesicDisc(graph, b, 3.0))
-    if (i != a) EXPECT_EQ(label[i], 0) << i;
-  EXPECT_EQ(label[0], -1);  // far away: free
+    if (i != a) EXPECT_EQ(label[i], Constraint::Background) << i;
+  EXPECT_EQ(label[0], Constraint::Free);  // far away
   EXPECT_THROW(clickConstraints(graph, {{graph.numNodes(), true}}, 1.0), Error);
 }
 
@@ -87,15 +87,15 @@ TEST(ClickPrompt, EveryClickedNodeGetsItsLabelInTheSolver) {
     auto graph = std::make_shared<SurfaceGraph>(testing::randomGraph(n, 4.0, random));
     const std::vector<std::uint8_t> foreground = testing::randomMask(n, 0.6, random);
     Parameters parameters;
-    parameters.keep_largest_component = trial % 2 == 0;
-    if (trial % 3 == 0) parameters.hard_background_cost = 2.0;
-    parameters.click_radius_links = trial % 4;
+    parameters.component_filter.enabled = trial % 2 == 0;
+    if (trial % 3 == 0) parameters.energy.hard_background_cost = 2.0;
+    parameters.clicks.radius_links = trial % 4;
     std::uniform_int_distribution<int> node(0, n - 1);
     std::vector<ClickSeed> seeds;
     for (int c = 0; c < 1 + trial % 5; ++c)
       seeds.push_back({node(random), static_cast<bool>(node(random) % 2)});
     const GrabCutSolver solver(graph, parameters);
-    const SegmentationResult result = solver.segment(foreground, {}, seeds);
+    const SegmentationResult result = solver.segment(Prompt::ofForeground(foreground, {}, seeds));
     // The last click on a node decides it.
     for (std::size_t s = 0; s < seeds.size(); ++s) {
       bool last = true;
@@ -105,10 +105,11 @@ TEST(ClickPrompt, EveryClickedNodeGetsItsLabelInTheSolver) {
         EXPECT_EQ(result.labels[seeds[s].node], seeds[s].object ? 1 : 0)
             << "trial " << trial << ", click " << s;
     }
-    const std::vector<std::int8_t> constraints = clickConstraints(
-        *graph, seeds, parameters.click_radius_links * medianLinkLength(*graph, foreground));
+    const NodeConstraints constraints = clickConstraints(
+        *graph, seeds, parameters.clicks.radius_links * medianLinkLength(*graph, foreground));
     for (int i = 0; i < n; ++i)
-      if (constraints[i] >= 0) EXPECT_EQ(result.labels[i], constraints[i]) << "node " << i;
+      if (constraints[i] != Constraint::Free)
+        EXPECT_EQ(result.labels[i], constraints[i] == Constraint::Object ? 1 : 0) << "node " << i;
   }
 }
 
@@ -125,12 +126,13 @@ TEST(ClickPrompt, BackgroundClickEvidenceClearsMoreThanItsDisc) {
   const std::int32_t centre = 2 * (12 * 24 + 12);
   auto cleared = [&](double reach) {
     Parameters parameters;
-    parameters.click_background_reach = reach;
-    parameters.gamma = 0.5;  // a weak smoothness: the box alone takes F's inside
+    parameters.clicks.background_reach = reach;
+    parameters.energy.gamma = 0.5;  // a weak smoothness: the box alone takes F's inside
     const GrabCutSolver solver(graph, parameters);
-    const std::vector<std::uint8_t> before = solver.segment(inner, {}, {}).labels;
+    const std::vector<std::uint8_t> before = solver.segment(Prompt::ofForeground(inner)).labels;
     EXPECT_GT(std::count(before.begin(), before.end(), 1), 100);
-    const std::vector<std::uint8_t> after = solver.segment(inner, {}, {{centre, false}}).labels;
+    const std::vector<std::uint8_t> after =
+        solver.segment(Prompt::ofForeground(inner, {}, {{centre, false}})).labels;
     std::int64_t count = 0;
     for (std::size_t i = 0; i < after.size(); ++i) count += before[i] && !after[i];
     EXPECT_EQ(after[centre], 0);
@@ -142,6 +144,38 @@ TEST(ClickPrompt, BackgroundClickEvidenceClearsMoreThanItsDisc) {
   const std::int64_t one = cleared(1.0), two = cleared(2.0);
   EXPECT_GT(one, disc);
   EXPECT_GT(two, one);
+}
+
+// The clicks as a stage: the discs constrain F (object discs join it, background discs leave
+// it), only object discs join the box-edge prior's inside, the object-clicked nodes are listed,
+// and apply gives the constrained nodes their labels.
+TEST(ClickPrompt, TheConstraintStageConstrainsFAndTheLabels) {
+  const SurfaceGraph graph = buildFaceGraph(testing::grid(10, 10));
+  EdgeWeights weights;
+  weights.distance.assign(graph.neighbors.size(), 1.0);
+  Parameters::Clicks parameters;
+  parameters.radius_links = 2.0;
+  const std::int32_t object = 22, background = 150;
+  const ClickConstraints clicks(graph, weights, {{object, true}, {background, false}}, 1.0,
+                                parameters);
+  ASSERT_FALSE(clicks.empty());
+  EXPECT_EQ(clicks.perNode(), clickConstraints(graph, {{object, true}, {background, false}}, 2.0));
+  EXPECT_EQ(clicks.objectNodes(), std::vector<std::int32_t>{object});
+  const NodeMask none(graph.numNodes(), 0), all(graph.numNodes(), 1);
+  const NodeMask from_none = clicks.constrain(none), from_all = clicks.constrain(all);
+  const NodeMask discs = clicks.withObjectDiscs(none), kept = clicks.withObjectDiscs(all);
+  for (std::int32_t i = 0; i < graph.numNodes(); ++i) {
+    const Constraint c = clicks.perNode()[i];
+    EXPECT_EQ(from_none[i], c == Constraint::Object ? 1 : 0) << i;
+    EXPECT_EQ(from_all[i], c == Constraint::Background ? 0 : 1) << i;
+    EXPECT_EQ(discs[i], c == Constraint::Object ? 1 : 0) << i;
+    EXPECT_EQ(kept[i], 1) << i;
+  }
+  NodeMask labels = all;
+  clicks.apply(labels);
+  EXPECT_EQ(labels, from_all);
+  EXPECT_TRUE(ClickConstraints().empty());
+  EXPECT_EQ(ClickConstraints().constrain(all), all);
 }
 
 }  // namespace

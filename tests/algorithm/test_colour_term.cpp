@@ -7,7 +7,6 @@
 #include <cstdio>
 #include <limits>
 
-
 #include "flat_scene.h"
 #include "grabcut3d/algorithm/colour_term.h"
 #include "grabcut3d/algorithm/data_term.h"
@@ -22,12 +21,11 @@ namespace {
 
 using namespace testing;
 
-
 TEST(ColourTerm, CostsLieInZeroToTheWeightAndFavourTheMatchingModel) {
   const FlatScene scene = flatScene();
   const SurfaceGraph& graph = *scene.graph;
   Parameters parameters;
-  parameters.colour_weight = 3.0;
+  parameters.colour.weight = 3.0;
   // F = the red patch; the rest's samples = F and its one-ring: green.
   const std::vector<std::uint8_t> region = colourSampleRegion(graph, scene.red);
   const ColourTerm term = computeColourTerm(graph, scene.red, region, parameters);
@@ -47,9 +45,9 @@ TEST(ColourTerm, CostsLieInZeroToTheWeightAndFavourTheMatchingModel) {
   }
   EXPECT_GT(ring, 0);
   // Inactive: no weight, no colours, no rest to sample.
-  parameters.colour_weight = 0.0;
+  parameters.colour.weight = 0.0;
   EXPECT_FALSE(computeColourTerm(graph, scene.red, region, parameters).active());
-  parameters.colour_weight = 3.0;
+  parameters.colour.weight = 3.0;
   SurfaceGraph colourless = graph;
   colourless.colours.clear();
   EXPECT_FALSE(computeColourTerm(colourless, scene.red, region, parameters).active());
@@ -72,18 +70,18 @@ TEST(ColourTerm, ParametersOutOfRangeAreNamed) {
   EXPECT_EQ(message(p), "");
   for (double bad :
        {-1.0, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
-    p.colour_weight = bad;
-    EXPECT_NE(message(p).find("colour_weight"), std::string::npos) << bad;
+    p.colour.weight = bad;
+    EXPECT_NE(message(p).find("colour.weight"), std::string::npos) << bad;
   }
-  p.colour_weight = 2.0;
+  p.colour.weight = 2.0;
   EXPECT_EQ(message(p), "");
   for (int bad : {0, 17}) {
-    p.colour_components = bad;
-    EXPECT_NE(message(p).find("colour_components"), std::string::npos) << bad;
+    p.colour.components = bad;
+    EXPECT_NE(message(p).find("colour.components"), std::string::npos) << bad;
   }
-  p.colour_components = 16;
+  p.colour.components = 16;
   EXPECT_EQ(message(p), "");
-  p.colour_weight = -1.0;
+  p.colour.weight = -1.0;
   EXPECT_THROW(GrabCutSolver(flatScene().graph, p), Error);
 }
 
@@ -100,11 +98,12 @@ TEST(ColourTerm, OneCutHasTheMinimumEnergyWithTheTerm) {
     const std::vector<std::uint8_t> foreground = testing::randomMask(n, 0.6, random);
     Parameters parameters;
     parameters.max_iterations = 1;
-    parameters.keep_largest_component = false;
-    parameters.gamma = 0.5 + trial % 3;
-    parameters.colour_weight = 0.5 + trial % 4;
-    parameters.colour_components = 1 + trial % 3;
-    const SegmentationResult result = GrabCutSolver(graph, parameters).segment(foreground);
+    parameters.component_filter.enabled = false;
+    parameters.energy.gamma = 0.5 + trial % 3;
+    parameters.colour.weight = 0.5 + trial % 4;
+    parameters.colour.components = 1 + trial % 3;
+    const SegmentationResult result =
+        GrabCutSolver(graph, parameters).segment(Prompt::ofForeground(foreground));
     const DataTerm data = computeDataTerm(*graph, result.weights, foreground, parameters);
     const ColourTerm colour =
         computeColourTerm(*graph, foreground, colourSampleRegion(*graph, foreground), parameters);
@@ -124,10 +123,10 @@ TEST(ColourTerm, OneCutHasTheMinimumEnergyWithTheTerm) {
 
 TEST(ColourTerm, TheRedPatchIsChosenWithTheTermAndNotWithout) {
   const FlatScene scene = flatScene();
-  const SegmentationResult off =
-      GrabCutSolver(scene.graph, flatSceneParameters(0.0)).segment(scene.foreground);
-  const SegmentationResult on =
-      GrabCutSolver(scene.graph, flatSceneParameters(10.0)).segment(scene.foreground);
+  const SegmentationResult off = GrabCutSolver(scene.graph, flatSceneParameters(0.0))
+                                     .segment(Prompt::ofForeground(scene.foreground));
+  const SegmentationResult on = GrabCutSolver(scene.graph, flatSceneParameters(10.0))
+                                    .segment(Prompt::ofForeground(scene.foreground));
   EXPECT_FALSE(off.colour_active);
   EXPECT_TRUE(on.colour_active);
   const double iou_off = testing::maskIou(off.labels, scene.red);
@@ -135,23 +134,19 @@ TEST(ColourTerm, TheRedPatchIsChosenWithTheTermAndNotWithout) {
   EXPECT_LT(iou_off, 0.5);
   EXPECT_GT(iou_on, 0.95);
   // Deterministic.
-  const SegmentationResult again =
-      GrabCutSolver(scene.graph, flatSceneParameters(10.0)).segment(scene.foreground);
+  const SegmentationResult again = GrabCutSolver(scene.graph, flatSceneParameters(10.0))
+                                       .segment(Prompt::ofForeground(scene.foreground));
   EXPECT_EQ(again.labels, on.labels);
   EXPECT_EQ(again.energy, on.energy);
   // A graph without colours ignores the weight.
   auto colourless = std::make_shared<SurfaceGraph>(*scene.graph);
   colourless->colours.clear();
-  const SegmentationResult ignored =
-      GrabCutSolver(colourless, flatSceneParameters(10.0)).segment(scene.foreground);
+  const SegmentationResult ignored = GrabCutSolver(colourless, flatSceneParameters(10.0))
+                                         .segment(Prompt::ofForeground(scene.foreground));
   EXPECT_FALSE(ignored.colour_active);
   EXPECT_EQ(ignored.labels, off.labels);
   EXPECT_EQ(ignored.energy, off.energy);
 }
-
-
-
-
 
 }  // namespace
 }  // namespace grabcut3d

@@ -5,8 +5,8 @@
 
 #include "grabcut3d/algorithm/component_filter.h"
 #include "grabcut3d/algorithm/error.h"
-#include "grabcut3d/algorithm/mesh_graph.h"
 #include "grabcut3d/algorithm/geodesic.h"
+#include "grabcut3d/algorithm/mesh_graph.h"
 #include "test_meshes.h"
 
 namespace grabcut3d {
@@ -145,6 +145,34 @@ TEST(ComponentFilter, MedianLinkLengthAndBadInput) {
   const std::vector<std::uint8_t> labels(graph.numNodes(), 1);
   EXPECT_THROW(keepLargestComponent(graph, labels, {}, -1.0), Error);
   EXPECT_THROW(keepLargestComponent(graph, std::vector<std::uint8_t>(3, 1)), Error);
+}
+
+// The filter as a stage: off, the labels pass through; on, it is keepLargestComponent with the
+// data term's costs times the visibility factors as the parts' weights.
+TEST(ComponentFilter, TheStageWeighsPartsByTheDataTermTimesVisibility) {
+  const SurfaceGraph graph = gridsInARow(2, 1.0);
+  const std::vector<std::uint8_t> labels(graph.numNodes(), 1);
+  DataTerm data;
+  data.background_cost.assign(graph.numNodes(), 1.0);
+  const std::int32_t piece = graph.numNodes() / 2;
+  for (std::int32_t i = 0; i < piece; ++i) data.background_cost[i] = 2.0;  // the first piece
+  Parameters::ComponentFilter off;
+  off.enabled = false;
+  EXPECT_EQ(ComponentFilter(graph, off, 1.0, {}, {}).apply(labels, data, ColourTerm()), labels);
+  Parameters::ComponentFilter on;
+  on.hole_bridge_links = 0.0;
+  const std::vector<std::uint8_t> first =
+      ComponentFilter(graph, on, 1.0, {}, {}).apply(labels, data, ColourTerm());
+  EXPECT_EQ(first, keepLargestComponent(graph, labels, data.background_cost));
+  EXPECT_EQ(count(first), piece);
+  EXPECT_EQ(first[0], 1);
+  // Hide the first piece: the second one wins.
+  std::vector<double> visibility(graph.numNodes(), 1.0);
+  for (std::int32_t i = 0; i < piece; ++i) visibility[i] = 0.25;
+  const std::vector<std::uint8_t> second =
+      ComponentFilter(graph, on, 1.0, visibility, {}).apply(labels, data, ColourTerm());
+  EXPECT_EQ(second[0], 0);
+  EXPECT_EQ(count(second), piece);
 }
 
 }  // namespace

@@ -61,8 +61,8 @@ TEST(DataTerm, DijkstraMatchesBruteForceOnRandomGraphs) {
       } else if (expected[i] == kInfinity) {
         EXPECT_EQ(term.background_cost[i], 1.0);
       } else if (mean > 0) {
-        EXPECT_NEAR(term.background_cost[i], 1 - std::exp(-expected[i] / mean / parameters.sigma_u),
-                    1e-9);
+        EXPECT_NEAR(term.background_cost[i],
+                    1 - std::exp(-expected[i] / mean / parameters.energy.sigma_u), 1e-9);
       }
     }
   }
@@ -90,7 +90,7 @@ TEST(DataTerm, FilteredNormalsScaleSigmaU) {
   std::vector<std::uint8_t> foreground(graph.numNodes(), 1);
   foreground[0] = foreground[1] = 0;
   Parameters parameters;
-  parameters.filtered_sigma_u_factor = 3.0;
+  parameters.energy.filtered_sigma_u_factor = 3.0;
   EdgeWeights weights = computeEdgeWeights(graph, parameters, foreground);
   ASSERT_FALSE(weights.normals_filtered);  // a flat strip is not terraced
   const DataTerm raw = computeDataTerm(graph, weights, foreground, parameters);
@@ -100,8 +100,9 @@ TEST(DataTerm, FilteredNormalsScaleSigmaU) {
   EXPECT_EQ(softer.path_distance, raw.path_distance);
   for (std::int32_t f = 2; f < graph.numNodes(); ++f) {
     const double G = raw.path_distance[f] / raw.mean_path_distance;
-    EXPECT_NEAR(raw.background_cost[f], 1.0 - std::exp(-G / parameters.sigma_u), 1e-12);
-    EXPECT_NEAR(softer.background_cost[f], 1.0 - std::exp(-G / (3.0 * parameters.sigma_u)), 1e-12);
+    EXPECT_NEAR(raw.background_cost[f], 1.0 - std::exp(-G / parameters.energy.sigma_u), 1e-12);
+    EXPECT_NEAR(softer.background_cost[f], 1.0 - std::exp(-G / (3.0 * parameters.energy.sigma_u)),
+                1e-12);
     EXPECT_LT(softer.background_cost[f], raw.background_cost[f]);
   }
 }

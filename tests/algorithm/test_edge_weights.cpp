@@ -26,10 +26,10 @@ TEST(EdgeWeights, ValleyIsConcaveAndRidgeIsConvex) {
   const double expected = 1.0 - std::cos(2.0 * angle);
   EXPECT_NEAR(angularDistance(valley.normals[0], valley.positions[0], valley.normals[1],
                               valley.positions[1], parameters),
-              parameters.mu_concave * expected, 1e-6);
+              parameters.energy.mu_concave * expected, 1e-6);
   EXPECT_NEAR(angularDistance(ridge.normals[0], ridge.positions[0], ridge.normals[1],
                               ridge.positions[1], parameters),
-              parameters.mu_convex * expected, 1e-6);
+              parameters.energy.mu_convex * expected, 1e-6);
 }
 
 TEST(EdgeWeights, ConvexityIsSymmetricAndCoplanarIsFree) {
@@ -56,7 +56,7 @@ TEST(EdgeWeights, DistanceCombinesTheNormalisedTerms) {
   }
   const SurfaceGraph graph = buildFaceGraph(mesh);
   Parameters parameters;
-  parameters.normal_filter_iterations = 0;  // the formula on the raw normals
+  parameters.normal_filter.iterations = 0;  // the formula on the raw normals
   const EdgeWeights weights = computeEdgeWeights(graph, parameters, {});
   ASSERT_EQ(weights.distance.size(), graph.neighbors.size());
   double geodesic_sum = 0, angular_sum = 0;
@@ -80,10 +80,10 @@ TEST(EdgeWeights, DistanceCombinesTheNormalisedTerms) {
       const std::int32_t j = graph.neighbors[k];
       const double angular = angularDistance(graph.normals[i], graph.positions[i], graph.normals[j],
                                              graph.positions[j], parameters);
-      const double expected = parameters.alpha * graph.geodesic[k] / weights.mean_geodesic +
-                              (1 - parameters.alpha) * angular / weights.mean_angular;
+      const double expected = parameters.energy.alpha * graph.geodesic[k] / weights.mean_geodesic +
+                              (1 - parameters.energy.alpha) * angular / weights.mean_angular;
       EXPECT_NEAR(weights.distance[k], expected, 1e-9);
-      EXPECT_NEAR(weights.smoothness[k], std::exp(-expected / parameters.sigma_v), 1e-9);
+      EXPECT_NEAR(weights.smoothness[k], std::exp(-expected / parameters.energy.sigma_v), 1e-9);
       if (angular > 0) folded_distance = std::max(folded_distance, weights.distance[k]);
     }
   }
@@ -115,9 +115,9 @@ namespace {
 // region too small for the passes gets none (|region| / 64).
 TEST(EdgeWeights, NormalsAreFilteredOnTerracedSurfacesOnly) {
   Parameters raw;
-  raw.normal_filter_iterations = 0;
+  raw.normal_filter.iterations = 0;
   const Parameters defaults;
-  ASSERT_GT(defaults.normal_filter_iterations, 0);
+  ASSERT_GT(defaults.normal_filter.iterations, 0);
   auto same = [&](const SurfaceGraph& graph, const std::vector<std::uint8_t>& region) {
     const EdgeWeights weights = computeEdgeWeights(graph, defaults, region);
     EXPECT_FALSE(computeEdgeWeights(graph, raw, region).normals_filtered);

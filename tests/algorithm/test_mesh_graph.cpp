@@ -6,14 +6,12 @@
 #include <random>
 #include <set>
 
-
 #include "grabcut3d/algorithm/error.h"
 #include "grabcut3d/algorithm/mesh_graph.h"
 #include "test_meshes.h"
 
 namespace grabcut3d {
 namespace {
-
 
 TEST(MeshGraph, TetrahedronIsClosedAndSymmetric) {
   MeshTopologyReport report;
@@ -173,8 +171,6 @@ TEST(MeshGraph, BadFacesAreNamedInTheError) {
     EXPECT_NE(std::string(error.what()).find("vertex 3"), std::string::npos);
   }
 }
-
-
 
 TEST(MeshGraph, RandomLinkListsBecomeSortedSymmetricCsr) {
   std::mt19937 random(7);

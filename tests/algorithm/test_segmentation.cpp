@@ -17,19 +17,6 @@
 namespace grabcut3d {
 namespace {
 
-double bruteForceMinimum(const SurfaceGraph& graph, const EdgeWeights& weights,
-                         const DataTerm& data, const std::vector<std::uint8_t>& foreground,
-                         const Parameters& parameters) {
-  const int n = graph.numNodes();
-  double best = std::numeric_limits<double>::infinity();
-  std::vector<std::uint8_t> labels(n);
-  for (std::uint32_t code = 0; code < (1u << n); ++code) {
-    for (int i = 0; i < n; ++i) labels[i] = (code >> i) & 1u;
-    best = std::min(best, segmentationEnergy(graph, weights, data, foreground, labels, parameters));
-  }
-  return best;
-}
-
 void expectMinimumEnergy(double hard_background_cost) {
   std::mt19937 random(5);
   for (int trial = 0; trial < 60; ++trial) {
@@ -38,13 +25,14 @@ void expectMinimumEnergy(double hard_background_cost) {
     const std::vector<std::uint8_t> foreground = testing::randomMask(n, 0.75, random);
     Parameters parameters;
     parameters.max_iterations = 1;
-    parameters.hard_background_cost = hard_background_cost;
-    parameters.keep_largest_component = false;  // the bare minimum cut
-    parameters.gamma = 0.5 + trial % 5;         // vary the balance so both terms matter
+    parameters.energy.hard_background_cost = hard_background_cost;
+    parameters.component_filter.enabled = false;  // the bare minimum cut
+    parameters.energy.gamma = 0.5 + trial % 5;    // vary the balance so both terms matter
     const GrabCutSolver solver(graph, parameters);
-    const SegmentationResult result = solver.segment(foreground);
+    const SegmentationResult result = solver.segment(Prompt::ofForeground(foreground));
     const DataTerm data = computeDataTerm(*graph, result.weights, foreground, parameters);
-    const double best = bruteForceMinimum(*graph, result.weights, data, foreground, parameters);
+    const double best =
+        testing::bruteForceMinimumEnergy(*graph, result.weights, data, foreground, parameters);
     EXPECT_NEAR(result.energy, best, 1e-9 * (1 + best)) << "trial " << trial;
     EXPECT_EQ(result.iterations, 1);
   }
@@ -63,7 +51,8 @@ TEST(Segmentation, HardBackgroundNeverBecomesObject) {
   for (int trial = 0; trial < 50; ++trial) {
     auto graph = std::make_shared<SurfaceGraph>(testing::randomGraph(60, 3.0, random));
     const std::vector<std::uint8_t> foreground = testing::randomMask(60, 0.5, random);
-    const SegmentationResult result = GrabCutSolver(graph, Parameters{}).segment(foreground);
+    const SegmentationResult result =
+        GrabCutSolver(graph, Parameters{}).segment(Prompt::ofForeground(foreground));
     for (int i = 0; i < 60; ++i) {
       if (!foreground[i]) EXPECT_EQ(result.labels[i], 0);
     }
@@ -76,9 +65,10 @@ TEST(Segmentation, RefinementStopsWhenLabelsSettleOrAtTheCap) {
     auto graph = std::make_shared<SurfaceGraph>(testing::randomGraph(200, 3.0, random));
     const std::vector<std::uint8_t> foreground = testing::randomMask(200, 0.8, random);
     Parameters parameters;
-    parameters.gamma = 0.3;  // weak smoothness: the labels keep moving for a while
+    parameters.energy.gamma = 0.3;  // weak smoothness: the labels keep moving for a while
     parameters.max_iterations = 1 + trial % 4;
-    const SegmentationResult result = GrabCutSolver(graph, parameters).segment(foreground);
+    const SegmentationResult result =
+        GrabCutSolver(graph, parameters).segment(Prompt::ofForeground(foreground));
     EXPECT_LE(result.iterations, parameters.max_iterations);
     EXPECT_EQ(result.energy_per_iteration.size(), static_cast<std::size_t>(result.iterations));
     if (result.iterations < parameters.max_iterations) EXPECT_TRUE(result.converged);
@@ -86,7 +76,8 @@ TEST(Segmentation, RefinementStopsWhenLabelsSettleOrAtTheCap) {
       // Settled: the last solve changed nothing, so one iteration fewer gives the same labels.
       Parameters fewer = parameters;
       fewer.max_iterations = result.iterations - 1;
-      const SegmentationResult capped = GrabCutSolver(graph, fewer).segment(foreground);
+      const SegmentationResult capped =
+          GrabCutSolver(graph, fewer).segment(Prompt::ofForeground(foreground));
       EXPECT_FALSE(capped.converged);
       EXPECT_EQ(capped.labels, result.labels);
     }
@@ -111,7 +102,8 @@ TEST(Segmentation, CutFollowsTheConcaveCrease) {
     box[f] = c.x() > 3 && c.x() < 13 && c.y() > 3 && c.y() < 13;
     truth[f] = c.z() > 0.5;  // the plateau and its walls, up to the concave crease
   }
-  const SegmentationResult result = GrabCutSolver(graph, Parameters{}).segment(box);
+  const SegmentationResult result =
+      GrabCutSolver(graph, Parameters{}).segment(Prompt::ofForeground(box));
   EXPECT_TRUE(result.converged);
   EXPECT_EQ(result.labels, truth);
 }
@@ -121,9 +113,11 @@ TEST(Segmentation, IsDeterministic) {
   auto graph = std::make_shared<SurfaceGraph>(testing::randomGraph(500, 3.0, random));
   const std::vector<std::uint8_t> foreground = testing::randomMask(500, 0.6, random);
   Parameters parameters;
-  parameters.gamma = 1.0;
-  const SegmentationResult a = GrabCutSolver(graph, parameters).segment(foreground);
-  const SegmentationResult b = GrabCutSolver(graph, parameters).segment(foreground);
+  parameters.energy.gamma = 1.0;
+  const SegmentationResult a =
+      GrabCutSolver(graph, parameters).segment(Prompt::ofForeground(foreground));
+  const SegmentationResult b =
+      GrabCutSolver(graph, parameters).segment(Prompt::ofForeground(foreground));
   EXPECT_EQ(a.labels, b.labels);
   EXPECT_EQ(a.iterations, b.iterations);
 }
@@ -132,12 +126,15 @@ TEST(Segmentation, InvalidParametersAreNamed) {
   std::mt19937 random(5);
   auto graph = std::make_shared<SurfaceGraph>(testing::randomGraph(20, 3.0, random));
   const std::pair<const char*, void (*)(Parameters&)> bad[] = {
-      {"sigma_u", [](Parameters& p) { p.sigma_u = 0.0; }},
-      {"filtered_sigma_u_factor", [](Parameters& p) { p.filtered_sigma_u_factor = -1.0; }},
-      {"filtered_sigma_u_factor",
-       [](Parameters& p) { p.filtered_sigma_u_factor = std::numeric_limits<double>::infinity(); }},
-      {"normal_filter_iterations", [](Parameters& p) { p.normal_filter_iterations = -1; }},
-      {"box_edge_min_span", [](Parameters& p) { p.box_edge_min_span = 0.0; }},
+      {"energy.sigma_u", [](Parameters& p) { p.energy.sigma_u = 0.0; }},
+      {"energy.filtered_sigma_u_factor",
+       [](Parameters& p) { p.energy.filtered_sigma_u_factor = -1.0; }},
+      {"energy.filtered_sigma_u_factor",
+       [](Parameters& p) {
+         p.energy.filtered_sigma_u_factor = std::numeric_limits<double>::infinity();
+       }},
+      {"normal_filter.iterations", [](Parameters& p) { p.normal_filter.iterations = -1; }},
+      {"box_edge.min_span", [](Parameters& p) { p.box_edge.min_span = 0.0; }},
       {"max_iterations", [](Parameters& p) { p.max_iterations = 0; }}};
   for (const auto& [name, spoil] : bad) {
     Parameters parameters;

@@ -72,5 +72,22 @@ TEST(Visibility, AnyBoxThatSeesAPointMakesItVisible) {
   EXPECT_THROW(visibleInBoxes(points, all, {}, -1.0), Error);
 }
 
+// The component filter's factors: 1 where a box sees the point, the hidden weight behind the
+// nearer plate; none at all at weight 1 or without boxes.
+TEST(Visibility, FactorsWeighTheHiddenPointsOnly) {
+  std::vector<Eigen::Vector3d> points;
+  addPlate(points, 1.0, 0.0, 20, 0.02);
+  addPlate(points, 2.0, 0.0, 20, 0.04);
+  const std::vector<std::uint8_t> all(points.size(), 1);
+  const std::vector<BoxPrompt> boxes = {boxOver(0, 0, 99, 99)};
+  const std::vector<std::uint8_t> visible = visibleInBoxes(points, all, boxes, 0.05);
+  const std::vector<double> factors = visibilityFactors(points, all, boxes, 0.05, 0.25);
+  ASSERT_EQ(factors.size(), points.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
+    EXPECT_EQ(factors[i], visible[i] ? 1.0 : 0.25) << "point " << i;
+  EXPECT_TRUE(visibilityFactors(points, all, boxes, 0.05, 1.0).empty());
+  EXPECT_TRUE(visibilityFactors(points, all, {}, 0.05, 0.25).empty());
+}
+
 }  // namespace
 }  // namespace grabcut3d

@@ -52,7 +52,7 @@ expect_exit 0 "the colour term stayed off" "$cli" segment --mesh "$work/scene/sc
   --report "$work/colour.json"
 cmp -s "$work/colour.txt" "$work/labels_1.txt" || fail "--colour-weight changed a colourless mesh's labels"
 grep -q '"colour_active": false' "$work/colour.json" || fail "report lacks colour_active false"
-expect_exit 2 "colour_weight" "$cli" segment --mesh "$work/scene/scene.ply" \
+expect_exit 2 "colour.weight" "$cli" segment --mesh "$work/scene/scene.ply" \
   --prompt "$work/scene/object_1.prompt.json" --labels "$work/none.txt" --colour-weight -1
 # Corrective clicks in the prompt: an object click at the box's centre and a background click
 # at its top-left corner; each clicked face gets its click's label, and the IoU holds.

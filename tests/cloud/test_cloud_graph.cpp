@@ -8,9 +8,9 @@
 
 #include <gtest/gtest.h>
 
-#include "grabcut3d/cloud/cloud_graph.h"
 #include "grabcut3d/algorithm/edge_weights.h"
 #include "grabcut3d/algorithm/error.h"
+#include "grabcut3d/cloud/cloud_graph.h"
 
 namespace grabcut3d {
 namespace {

@@ -9,10 +9,10 @@
 #include <pcl/filters/extract_indices.h>
 #include <pcl/io/pcd_io.h>
 
-#include "grabcut3d/evaluation/binary_scores.h"
 #include "grabcut3d/algorithm/error.h"
-#include "grabcut3d/cloud/grabcut3d_cloud.h"
 #include "grabcut3d/algorithm/mesh_graph.h"
+#include "grabcut3d/cloud/grabcut3d_cloud.h"
+#include "grabcut3d/evaluation/binary_scores.h"
 #include "grabcut3d/synthetic/synthetic_scene.h"
 
 namespace grabcut3d {
@@ -82,12 +82,12 @@ TEST(GrabCut3DCloud, TheColourTermPicksTheRedPatchOfAFlatCloud) {
   grabcut.setInputCloud(cloud);
   grabcut.setBoxes({box});
   Parameters parameters;
-  parameters.gamma = 10.0;  // at the default, the cheapest cut of a flat patch is no object
+  parameters.energy.gamma = 10.0;  // at the default, the cheapest cut of a flat patch is no object
   grabcut.setParameters(parameters);
   pcl::PointIndices off, on;
   grabcut.segment(off);
   EXPECT_FALSE(grabcut.getResult().colour_active);
-  parameters.colour_weight = 10.0;
+  parameters.colour.weight = 10.0;
   grabcut.setParameters(parameters);
   grabcut.segment(on);
   EXPECT_TRUE(grabcut.getResult().colour_active);

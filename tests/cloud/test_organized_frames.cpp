@@ -6,14 +6,14 @@
 
 #include <gtest/gtest.h>
 
-#include "grabcut3d/evaluation/binary_scores.h"
 #include "grabcut3d/algorithm/error.h"
 #include "grabcut3d/cloud/frame_camera.h"
 #include "grabcut3d/cloud/grabcut3d_cloud.h"
-#include "grabcut3d/mesh/grabcut3d_mesh.h"
-#include "grabcut3d/evaluation/label_transfer.h"
-#include "grabcut3d/mesh/mesh_conversion.h"
 #include "grabcut3d/cloud/organized_mesh.h"
+#include "grabcut3d/evaluation/binary_scores.h"
+#include "grabcut3d/evaluation/label_transfer.h"
+#include "grabcut3d/mesh/grabcut3d_mesh.h"
+#include "grabcut3d/mesh/mesh_conversion.h"
 #include "grabcut3d/synthetic/synthetic_frame.h"
 
 namespace grabcut3d {

@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include "grabcut3d/evaluation/binary_scores.h"
 #include "grabcut3d/algorithm/error.h"
+#include "grabcut3d/evaluation/binary_scores.h"
 
 namespace grabcut3d {
 namespace {

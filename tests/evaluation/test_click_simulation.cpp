@@ -3,9 +3,9 @@
 
 #include <gtest/gtest.h>
 
-#include "grabcut3d/evaluation/click_simulation.h"
 #include "grabcut3d/algorithm/error.h"
 #include "grabcut3d/algorithm/mesh_graph.h"
+#include "grabcut3d/evaluation/click_simulation.h"
 #include "grabcut3d/mesh/picking.h"
 #include "test_meshes.h"
 

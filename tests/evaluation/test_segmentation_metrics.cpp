@@ -3,10 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include "grabcut3d/algorithm/error.h"
 #include "grabcut3d/evaluation/consistency_error.h"
 #include "grabcut3d/evaluation/contingency_table.h"
 #include "grabcut3d/evaluation/cut_discrepancy.h"
-#include "grabcut3d/algorithm/error.h"
 #include "grabcut3d/evaluation/hamming_distance.h"
 #include "grabcut3d/evaluation/rand_index.h"
 #include "grabcut3d/evaluation/segmentation_comparison.h"

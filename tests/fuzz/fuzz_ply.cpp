@@ -14,10 +14,10 @@
 #include <string>
 
 #include "grabcut3d/algorithm/error.h"
-#include "grabcut3d/io/mesh_io.h"
-#include "grabcut3d/mesh/mesh_conversion.h"
 #include "grabcut3d/algorithm/mesh_graph.h"
+#include "grabcut3d/io/mesh_io.h"
 #include "grabcut3d/io/ply_reader.h"
+#include "grabcut3d/mesh/mesh_conversion.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::string path = [] {

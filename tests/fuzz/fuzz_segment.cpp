@@ -62,7 +62,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     grabcut3d::checkSurfaceGraph(*graph);
     grabcut3d::Parameters parameters;
     parameters.max_iterations = 3;
-    const auto result = grabcut3d::GrabCutSolver(graph, parameters).segment({box});
+    const auto result =
+        grabcut3d::GrabCutSolver(graph, parameters).segment(grabcut3d::Prompt::ofBoxes({box}));
     if (result.labels.size() != static_cast<std::size_t>(mesh.numFaces())) __builtin_trap();
   } catch (const grabcut3d::Error&) {
   }

@@ -18,10 +18,10 @@
 #include <vtkXMLPolyDataWriter.h>
 
 #include "grabcut3d/algorithm/error.h"
-#include "grabcut3d/io/mesh_io.h"
-#include "grabcut3d/mesh/mesh_conversion.h"
 #include "grabcut3d/algorithm/mesh_graph.h"
+#include "grabcut3d/io/mesh_io.h"
 #include "grabcut3d/io/prompt_io.h"
+#include "grabcut3d/mesh/mesh_conversion.h"
 #include "test_meshes.h"
 
 namespace grabcut3d {

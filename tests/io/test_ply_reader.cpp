@@ -11,8 +11,8 @@
 
 #include "grabcut3d/algorithm/error.h"
 #include "grabcut3d/io/mesh_io.h"
-#include "grabcut3d/mesh/mesh_conversion.h"
 #include "grabcut3d/io/ply_reader.h"
+#include "grabcut3d/mesh/mesh_conversion.h"
 #include "grabcut3d/synthetic/synthetic_scene.h"
 
 namespace grabcut3d {

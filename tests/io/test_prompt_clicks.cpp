@@ -18,13 +18,14 @@ TEST(ClickPrompt, PromptFileClicksRoundTripAndFailByElement) {
   const std::string ok = boxes + R"(,"clicks":[{"camera":)" + camera +
                          R"(,"pixel":[20,30],"object":true},{"camera":)" + camera +
                          R"(,"pixel":[40.5,50],"object":false}]})";
-  const Prompt prompt = parsePromptWithClicks(ok, "p.json");
+  const PromptFile prompt = parsePromptWithClicks(ok, "p.json");
   ASSERT_EQ(prompt.clicks.size(), 2u);
   EXPECT_EQ(prompt.clicks[0].pixel, Eigen::Vector2d(20, 30));
   EXPECT_TRUE(prompt.clicks[0].object);
   EXPECT_FALSE(prompt.clicks[1].object);
   EXPECT_EQ(parsePrompt(ok, "p.json").size(), 1u);
-  const Prompt again = parsePromptWithClicks(promptToJson(prompt.boxes, prompt.clicks), "again");
+  const PromptFile again =
+      parsePromptWithClicks(promptToJson(prompt.boxes, prompt.clicks), "again");
   ASSERT_EQ(again.clicks.size(), 2u);
   EXPECT_EQ(again.clicks[1].pixel, prompt.clicks[1].pixel);
   EXPECT_EQ(again.clicks[1].object, false);

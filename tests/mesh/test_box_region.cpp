@@ -12,8 +12,8 @@
 #include <vtkPolyData.h>
 #include <Eigen/Geometry>
 
-#include "grabcut3d/mesh/box_region.h"
 #include "grabcut3d/algorithm/error.h"
+#include "grabcut3d/mesh/box_region.h"
 #include "grabcut3d/mesh/grabcut3d_mesh.h"
 #include "grabcut3d/mesh/mesh_conversion.h"
 #include "grabcut3d/mesh/mesh_view.h"

@@ -3,8 +3,8 @@
 
 #include <gtest/gtest.h>
 
-#include "grabcut3d/evaluation/binary_scores.h"
 #include "grabcut3d/algorithm/error.h"
+#include "grabcut3d/evaluation/binary_scores.h"
 #include "grabcut3d/mesh/grabcut3d_mesh.h"
 #include "grabcut3d/mesh/mesh_conversion.h"
 #include "grabcut3d/synthetic/synthetic_scene.h"

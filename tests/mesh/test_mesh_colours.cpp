@@ -14,14 +14,14 @@
 #include <vtkUnsignedCharArray.h>
 
 #include "flat_scene.h"
-#include "grabcut3d/evaluation/binary_scores.h"
 #include "grabcut3d/algorithm/error.h"
-#include "grabcut3d/mesh/grabcut3d_mesh.h"
-#include "grabcut3d/io/mesh_io.h"
-#include "grabcut3d/mesh/mesh_colours.h"
-#include "grabcut3d/mesh/mesh_conversion.h"
 #include "grabcut3d/algorithm/mesh_graph.h"
 #include "grabcut3d/algorithm/segmentation.h"
+#include "grabcut3d/evaluation/binary_scores.h"
+#include "grabcut3d/io/mesh_io.h"
+#include "grabcut3d/mesh/grabcut3d_mesh.h"
+#include "grabcut3d/mesh/mesh_colours.h"
+#include "grabcut3d/mesh/mesh_conversion.h"
 #include "test_meshes.h"
 namespace grabcut3d {
 namespace {

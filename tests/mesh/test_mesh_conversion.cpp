@@ -14,12 +14,11 @@
 #include <vtkTriangleFilter.h>
 
 #include "grabcut3d/algorithm/error.h"
-#include "grabcut3d/mesh/mesh_conversion.h"
 #include "grabcut3d/algorithm/mesh_graph.h"
+#include "grabcut3d/mesh/mesh_conversion.h"
 #include "test_meshes.h"
 namespace grabcut3d {
 namespace {
-
 
 TEST(MeshGraph, AgreesWithVtkEdgeNeighbours) {
   vtkNew<vtkSphereSource> sphere;
@@ -43,7 +42,8 @@ TEST(MeshGraph, AgreesWithVtkEdgeNeighbours) {
       for (vtkIdType n = 0; n < edge_neighbours->GetNumberOfIds(); ++n)
         expected.insert(static_cast<std::int32_t>(edge_neighbours->GetId(n)));
     }
-    EXPECT_EQ(testing::neighbourSet(graph, static_cast<std::int32_t>(cell)), expected) << "cell " << cell;
+    EXPECT_EQ(testing::neighbourSet(graph, static_cast<std::int32_t>(cell)), expected)
+        << "cell " << cell;
   }
   EXPECT_EQ(report.boundary_edges, 0);
   EXPECT_EQ(report.components, 1);

@@ -9,20 +9,20 @@
 #include <optional>
 #include <random>
 
-#include "test_cameras.h"
-#include "grabcut3d/evaluation/binary_scores.h"
 #include "grabcut3d/algorithm/click_prompt.h"
-#include "grabcut3d/evaluation/click_simulation.h"
 #include "grabcut3d/algorithm/component_filter.h"
 #include "grabcut3d/algorithm/error.h"
+#include "grabcut3d/algorithm/segmentation.h"
+#include "grabcut3d/evaluation/binary_scores.h"
+#include "grabcut3d/evaluation/click_simulation.h"
+#include "grabcut3d/evaluation/prompt_protocol.h"
+#include "grabcut3d/io/prompt_io.h"
 #include "grabcut3d/mesh/grabcut3d_mesh.h"
 #include "grabcut3d/mesh/mesh_conversion.h"
 #include "grabcut3d/mesh/mesh_view.h"
 #include "grabcut3d/mesh/picking.h"
-#include "grabcut3d/io/prompt_io.h"
-#include "grabcut3d/evaluation/prompt_protocol.h"
-#include "grabcut3d/algorithm/segmentation.h"
 #include "grabcut3d/synthetic/synthetic_scene.h"
+#include "test_cameras.h"
 #include "test_meshes.h"
 namespace grabcut3d {
 namespace {

@@ -57,8 +57,8 @@ inline BoxPrompt flatSceneBox() {
 inline Parameters flatSceneParameters(double colour_weight) {
   Parameters parameters;
   // A weak smoothness: at the default the cheapest cut of a flat patch is no object at all.
-  parameters.gamma = 10.0;
-  parameters.colour_weight = colour_weight;
+  parameters.energy.gamma = 10.0;
+  parameters.colour.weight = colour_weight;
   return parameters;
 }
 

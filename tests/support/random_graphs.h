@@ -2,9 +2,14 @@
 
 // Random surface graphs with random link lengths, for checks against brute force.
 
+#include <algorithm>
+#include <limits>
 #include <random>
+#include <vector>
 
+#include "grabcut3d/algorithm/data_term.h"
 #include "grabcut3d/algorithm/edge_weights.h"
+#include "grabcut3d/algorithm/segmentation.h"
 #include "grabcut3d/algorithm/surface_graph.h"
 
 namespace grabcut3d::testing {
@@ -42,6 +47,21 @@ inline std::vector<std::uint8_t> randomMask(int n, double probability, std::mt19
   std::vector<std::uint8_t> mask(n);
   for (auto& m : mask) m = pick(random) ? 1 : 0;
   return mask;
+}
+
+/// The least energy (segmentationEnergy) of all 2^n labellings of a graph of n <= 20 nodes.
+inline double bruteForceMinimumEnergy(const SurfaceGraph& graph, const EdgeWeights& weights,
+                                      const DataTerm& data,
+                                      const std::vector<std::uint8_t>& foreground,
+                                      const Parameters& parameters) {
+  const int n = graph.numNodes();
+  double best = std::numeric_limits<double>::infinity();
+  std::vector<std::uint8_t> labels(n);
+  for (std::uint32_t code = 0; code < (1u << n); ++code) {
+    for (int i = 0; i < n; ++i) labels[i] = (code >> i) & 1u;
+    best = std::min(best, segmentationEnergy(graph, weights, data, foreground, labels, parameters));
+  }
+  return best;
 }
 
 }  // namespace grabcut3d::testing

@@ -20,13 +20,13 @@
 #include <vtkPNGReader.h>
 #include <vtkPolyData.h>
 
+#include "grabcut3d/algorithm/mesh_graph.h"
 #include "grabcut3d/evaluation/binary_scores.h"
 #include "grabcut3d/io/mesh_io.h"
-#include "grabcut3d/mesh/mesh_conversion.h"
-#include "grabcut3d/algorithm/mesh_graph.h"
 #include "grabcut3d/io/prompt_io.h"
-#include "grabcut3d/viewer/scene_view.h"
+#include "grabcut3d/mesh/mesh_conversion.h"
 #include "grabcut3d/synthetic/synthetic_scene.h"
+#include "grabcut3d/viewer/scene_view.h"
 
 namespace grabcut3d {
 namespace {
@@ -265,7 +265,7 @@ TEST_F(ViewerApps, ReplayedClicksCorrectTheBoxAndTheSavedPromptKeepsThem) {
   EXPECT_NE(log.find("1 box + 1 click (graph reused) |"), std::string::npos) << log;
   EXPECT_NE(log.find("1 box + 2 clicks (graph reused) |"), std::string::npos) << log;
 
-  const Prompt saved = readPromptWithClicks(out + "/object.prompt.json");
+  const PromptFile saved = readPromptWithClicks(out + "/object.prompt.json");
   ASSERT_EQ(saved.boxes.size(), 1u);
   ASSERT_EQ(saved.clicks.size(), 2u);
   EXPECT_FALSE(saved.clicks[0].object);

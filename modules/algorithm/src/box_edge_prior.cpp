@@ -133,4 +133,22 @@ std::vector<std::uint8_t> dropSurfaceCrossingTheBox(
   return boxSpan(graph.positions, rest, boxes) >= min_span ? rest : labels;
 }
 
+BoxEdgePrior::BoxEdgePrior(const SurfaceGraph& graph, const EdgeWeights& weights, NodeMask inside,
+                           const std::vector<BoxPrompt>& boxes,
+                           const Parameters::BoxEdge& parameters,
+                           std::vector<std::int32_t> always_keep)
+    : graph_(graph),
+      weights_(weights),
+      inside_(std::move(inside)),
+      boxes_(boxes),
+      parameters_(parameters),
+      always_keep_(std::move(always_keep)),
+      active_(parameters.max_distance > 0.0 && !boxes.empty()) {}
+
+NodeMask BoxEdgePrior::apply(NodeMask labels) const {
+  if (!active_) return labels;
+  return dropSurfaceCrossingTheBox(graph_, weights_, inside_, labels, boxes_,
+                                   parameters_.max_distance, parameters_.min_span, always_keep_);
+}
+
 }  // namespace grabcut3d

@@ -14,7 +14,7 @@ ColourTerm computeColourTerm(const SurfaceGraph& graph, const std::vector<std::u
                              const Parameters& parameters) {
   const std::size_t n = static_cast<std::size_t>(graph.numNodes());
   ColourTerm term;
-  if (parameters.colour_weight <= 0.0 || graph.colours.empty()) return term;
+  if (parameters.colour.weight <= 0.0 || graph.colours.empty()) return term;
   if (graph.colours.size() != n)
     throw Error("colour term: the graph has " + std::to_string(graph.colours.size()) +
                 " colours for " + std::to_string(n) + " nodes");
@@ -31,9 +31,9 @@ ColourTerm computeColourTerm(const SurfaceGraph& graph, const std::vector<std::u
   }
   if (!any_object || !any_rest) return term;
   const ColourModel object =
-      ColourModel::fit(graph.colours, object_weight, parameters.colour_components);
+      ColourModel::fit(graph.colours, object_weight, parameters.colour.components);
   const ColourModel rest =
-      ColourModel::fit(graph.colours, rest_weight, parameters.colour_components);
+      ColourModel::fit(graph.colours, rest_weight, parameters.colour.components);
   term.object_cost.assign(n, 0.0);
   term.background_cost.assign(n, 0.0);
   for (std::size_t i = 0; i < n; ++i) {
@@ -43,8 +43,8 @@ ColourTerm computeColourTerm(const SurfaceGraph& graph, const std::vector<std::u
     // P = 1 / (1 + e^ratio), without overflow for large |ratio|.
     const double p =
         ratio > 0 ? std::exp(-ratio) / (1.0 + std::exp(-ratio)) : 1.0 / (1.0 + std::exp(ratio));
-    term.object_cost[i] = parameters.colour_weight * (1.0 - p);
-    term.background_cost[i] = parameters.colour_weight * p;
+    term.object_cost[i] = parameters.colour.weight * (1.0 - p);
+    term.background_cost[i] = parameters.colour.weight * p;
   }
   return term;
 }

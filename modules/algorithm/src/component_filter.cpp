@@ -129,4 +129,24 @@ std::vector<std::uint8_t> keepLargestComponent(const SurfaceGraph& graph,
   return kept;
 }
 
+ComponentFilter::ComponentFilter(const SurfaceGraph& graph,
+                                 const Parameters::ComponentFilter& parameters, double link_length,
+                                 std::vector<double> visibility,
+                                 std::vector<std::int32_t> always_keep)
+    : graph_(graph),
+      enabled_(parameters.enabled),
+      hole_bridge_(parameters.hole_bridge_links * link_length),
+      visibility_(std::move(visibility)),
+      always_keep_(std::move(always_keep)) {}
+
+NodeMask ComponentFilter::apply(const NodeMask& labels, const DataTerm& data,
+                                const ColourTerm& colour) const {
+  if (!enabled_) return labels;
+  std::vector<double> part_weight = data.background_cost;
+  for (std::int32_t i = 0; colour.active() && i < graph_.numNodes(); ++i)
+    part_weight[i] += std::max(colour.excess(i), 0.0);
+  for (std::size_t i = 0; i < visibility_.size(); ++i) part_weight[i] *= visibility_[i];
+  return keepLargestComponent(graph_, labels, part_weight, hole_bridge_, always_keep_);
+}
+
 }  // namespace grabcut3d

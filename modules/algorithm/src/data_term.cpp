@@ -68,7 +68,8 @@ DataTerm computeDataTerm(const SurfaceGraph& graph, const EdgeWeights& weights,
   }
   term.mean_path_distance = count > 0 ? sum / double(count) : 0.0;
   const double sigma_u =
-      parameters.sigma_u * (weights.normals_filtered ? parameters.filtered_sigma_u_factor : 1.0);
+      parameters.energy.sigma_u *
+      (weights.normals_filtered ? parameters.energy.filtered_sigma_u_factor : 1.0);
   for (std::int32_t i = 0; i < n; ++i) {
     if (!foreground[i]) continue;
     const double g = term.path_distance[i];

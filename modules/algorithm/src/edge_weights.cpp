@@ -19,8 +19,8 @@ double angularDistance(const Eigen::Vector3d& normal_i, const Eigen::Vector3d& p
   if (normal_i.isZero() || normal_j.isZero()) return 0.0;
   const double cosine = std::clamp(normal_i.dot(normal_j), -1.0, 1.0);
   const double mu = isConvexLink(normal_i, position_i, normal_j, position_j)
-                        ? parameters.mu_convex
-                        : parameters.mu_concave;
+                        ? parameters.energy.mu_convex
+                        : parameters.energy.mu_concave;
   return mu * (1.0 - cosine);
 }
 
@@ -73,10 +73,10 @@ EdgeWeights computeEdgeWeights(const SurfaceGraph& graph, const Parameters& para
           ? n
           : std::count_if(region.begin(), region.end(), [](std::uint8_t r) { return r != 0; });
   const int passes = static_cast<int>(
-      std::min<std::int64_t>(parameters.normal_filter_iterations, region_nodes / 64));
+      std::min<std::int64_t>(parameters.normal_filter.iterations, region_nodes / 64));
   std::vector<Eigen::Vector3d> filtered;
-  if (passes > 0 && isTerraced(graph, region, parameters.normal_filter_sigma))
-    filtered = filteredNormals(graph, passes, parameters.normal_filter_sigma, region);
+  if (passes > 0 && isTerraced(graph, region, parameters.normal_filter.sigma))
+    filtered = filteredNormals(graph, passes, parameters.normal_filter.sigma, region);
   weights.normals_filtered = !filtered.empty();
   const std::vector<Eigen::Vector3d>& normals = filtered.empty() ? graph.normals : filtered;
   for (std::int32_t i = 0; i < n; ++i) {
@@ -97,13 +97,13 @@ EdgeWeights computeEdgeWeights(const SurfaceGraph& graph, const Parameters& para
     weights.mean_angular = angular_sum / double(weights.normalising_links);
   }
   const double geodesic_scale =
-      weights.mean_geodesic > 0.0 ? parameters.alpha / weights.mean_geodesic : 0.0;
+      weights.mean_geodesic > 0.0 ? parameters.energy.alpha / weights.mean_geodesic : 0.0;
   const double angular_scale =
-      weights.mean_angular > 0.0 ? (1.0 - parameters.alpha) / weights.mean_angular : 0.0;
+      weights.mean_angular > 0.0 ? (1.0 - parameters.energy.alpha) / weights.mean_angular : 0.0;
   weights.smoothness.resize(graph.neighbors.size());
   for (std::size_t k = 0; k < graph.neighbors.size(); ++k) {
     weights.distance[k] = geodesic_scale * graph.geodesic[k] + angular_scale * angular[k];
-    weights.smoothness[k] = std::exp(-weights.distance[k] / parameters.sigma_v);
+    weights.smoothness[k] = std::exp(-weights.distance[k] / parameters.energy.sigma_v);
   }
   return weights;
 }

@@ -6,11 +6,11 @@
 
 #include <Eigen/Geometry>
 
+#include "grabcut3d/algorithm/detail/mesh_errors.h"
+#include "grabcut3d/algorithm/detail/polygon_geometry.h"
 #include "grabcut3d/algorithm/error.h"
 #include "grabcut3d/algorithm/graph_components.h"
 #include "grabcut3d/algorithm/large_page_allocator.h"
-#include "grabcut3d/algorithm/detail/mesh_errors.h"
-#include "grabcut3d/algorithm/detail/polygon_geometry.h"
 
 namespace grabcut3d {
 

@@ -61,4 +61,16 @@ std::vector<std::uint8_t> visibleInBoxes(const std::vector<Eigen::Vector3d>& poi
   return visible;
 }
 
+std::vector<double> visibilityFactors(const std::vector<Eigen::Vector3d>& points,
+                                      const std::vector<std::uint8_t>& foreground,
+                                      const std::vector<BoxPrompt>& boxes, double thickness,
+                                      double hidden_weight) {
+  std::vector<double> factors;
+  if (!(hidden_weight < 1.0) || boxes.empty()) return factors;
+  const std::vector<std::uint8_t> visible = visibleInBoxes(points, foreground, boxes, thickness);
+  factors.resize(visible.size());
+  for (std::size_t i = 0; i < visible.size(); ++i) factors[i] = visible[i] ? 1.0 : hidden_weight;
+  return factors;
+}
+
 }  // namespace grabcut3d

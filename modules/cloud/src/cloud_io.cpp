@@ -8,8 +8,8 @@
 #include <pcl/io/pcd_io.h>
 
 #include "grabcut3d/algorithm/error.h"
-#include "grabcut3d/io/mesh_io.h"
 #include "grabcut3d/io/memory_budget.h"
+#include "grabcut3d/io/mesh_io.h"
 
 namespace grabcut3d {
 

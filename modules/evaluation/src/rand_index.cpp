@@ -1,7 +1,7 @@
 #include "grabcut3d/evaluation/rand_index.h"
 
-#include "grabcut3d/evaluation/contingency_table.h"
 #include "grabcut3d/algorithm/error.h"
+#include "grabcut3d/evaluation/contingency_table.h"
 
 namespace grabcut3d {
 namespace {

@@ -3,9 +3,9 @@
 #include <cmath>
 #include <limits>
 
+#include "grabcut3d/algorithm/error.h"
 #include "grabcut3d/evaluation/consistency_error.h"
 #include "grabcut3d/evaluation/cut_discrepancy.h"
-#include "grabcut3d/algorithm/error.h"
 #include "grabcut3d/evaluation/hamming_distance.h"
 #include "grabcut3d/evaluation/rand_index.h"
 

@@ -135,7 +135,7 @@ class PromptParser {
 
 }  // namespace
 
-Prompt parsePromptWithClicks(const std::string& text, const std::string& source) {
+PromptFile parsePromptWithClicks(const std::string& text, const std::string& source) {
   json document;
   try {
     document = json::parse(text);
@@ -144,7 +144,7 @@ Prompt parsePromptWithClicks(const std::string& text, const std::string& source)
     throw Error(source + ": malformed JSON (" + error.what() + ")");
   }
   const PromptParser parser(source);
-  Prompt prompt;
+  PromptFile prompt;
   prompt.boxes = parser.prompt(document);
   prompt.clicks = parser.clicks(document);
   return prompt;
@@ -154,7 +154,7 @@ std::vector<BoxPrompt> parsePrompt(const std::string& text, const std::string& s
   return parsePromptWithClicks(text, source).boxes;
 }
 
-Prompt readPromptWithClicks(const std::string& path) {
+PromptFile readPromptWithClicks(const std::string& path) {
   requireReadableFile(path);
   std::ifstream in(path, std::ios::binary);
   std::stringstream text;

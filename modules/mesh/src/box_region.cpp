@@ -4,11 +4,11 @@
 #include <cmath>
 #include <limits>
 
+#include "grabcut3d/algorithm/detail/mesh_errors.h"
+#include "grabcut3d/algorithm/detail/polygon_geometry.h"
 #include "grabcut3d/algorithm/error.h"
 #include "grabcut3d/algorithm/stopwatch.h"
-#include "grabcut3d/algorithm/detail/mesh_errors.h"
 #include "mesh_view_access.h"
-#include "grabcut3d/algorithm/detail/polygon_geometry.h"
 
 namespace grabcut3d {
 

@@ -6,15 +6,15 @@
 
 #include <vtkPolyData.h>
 
-#include "grabcut3d/mesh/box_region.h"
 #include "grabcut3d/algorithm/component_filter.h"
 #include "grabcut3d/algorithm/error.h"
+#include "grabcut3d/algorithm/geodesic.h"
+#include "grabcut3d/algorithm/stopwatch.h"
+#include "grabcut3d/mesh/box_region.h"
 #include "grabcut3d/mesh/mesh_colours.h"
 #include "grabcut3d/mesh/mesh_conversion.h"
 #include "grabcut3d/mesh/mesh_view.h"
-#include "grabcut3d/algorithm/stopwatch.h"
 #include "grabcut3d/mesh/picking.h"
-#include "grabcut3d/algorithm/geodesic.h"
 
 namespace grabcut3d {
 
@@ -153,15 +153,15 @@ void GrabCut3DMesh::run() {
   Stopwatch watch;
   pickClicks();
   const double pick_seconds = watch.lap();
-  const bool whole_graph =
-      graph_from_user_ || !restrict_to_box_region_ || !std::isinf(parameters_.hard_background_cost);
+  const bool whole_graph = graph_from_user_ || !restrict_to_box_region_ ||
+                           !std::isinf(parameters_.energy.hard_background_cost);
   if (whole_graph) {
     graph_reused_ = graph_ != nullptr;
     GrabCutSolver solver(getGraph(), parameters_);
     std::vector<ClickSeed> seeds;
     for (std::size_t c = 0; c < clicks_.size(); ++c)
       seeds.push_back({static_cast<std::int32_t>(clicked_faces_[c]), clicks_[c].object});
-    result_ = solver.segment(boxes_, seeds);
+    result_ = solver.segment(Prompt::ofBoxes(boxes_, seeds));
   } else {
     runOnBoxRegion();
   }
@@ -176,7 +176,7 @@ void GrabCut3DMesh::runOnBoxRegion() {
   StageTimings region_timings;
   RegionCache& cache = region_cache_;
   // The region's graph, with the faces' colours when the colour term wants them.
-  const bool with_colours = parameters_.colour_weight > 0.0;
+  const bool with_colours = parameters_.colour.weight > 0.0;
   auto build_graph = [&] {
     SurfaceGraph graph = buildFaceGraph(cache.region.mesh, &topology_);
     if (with_colours) graph.colours = faceColours(*view_, vertexColours(), cache.region.faces);
@@ -203,7 +203,7 @@ void GrabCut3DMesh::runOnBoxRegion() {
   // graph's disc (a path leaving them would first meet a face of the one-ring); otherwise the
   // faces within the radius (facesNear; a hair wider, for rounding) and the face itself join.
   if (!clicks_.empty()) {
-    const double radius = parameters_.click_radius_links * cache.link_length;
+    const double radius = parameters_.clicks.radius_links * cache.link_length;
     std::vector<std::int32_t> needed;
     for (std::int64_t face : clicked_faces_) {
       const auto& faces = cache.region.faces;
@@ -247,7 +247,8 @@ void GrabCut3DMesh::runOnBoxRegion() {
     const auto at = std::lower_bound(region.faces.begin(), region.faces.end(), clicked_faces_[c]);
     seeds.push_back({static_cast<std::int32_t>(at - region.faces.begin()), clicks_[c].object});
   }
-  result_ = GrabCutSolver(cache.graph, parameters_).segment(region.foreground, boxes_, seeds);
+  result_ = GrabCutSolver(cache.graph, parameters_)
+                .segment(Prompt::ofForeground(region.foreground, boxes_, seeds));
   result_.timings.insert(result_.timings.begin(), region_timings.begin(), region_timings.end());
   watch.lap();
   std::vector<std::uint8_t> labels(static_cast<std::size_t>(view_->num_faces), 0);

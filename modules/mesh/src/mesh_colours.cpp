@@ -8,8 +8,8 @@
 #include <vtkPolyData.h>
 #include <vtkUnsignedCharArray.h>
 
-#include "grabcut3d/algorithm/error.h"
 #include "grabcut3d/algorithm/detail/mesh_errors.h"
+#include "grabcut3d/algorithm/error.h"
 #include "mesh_view_access.h"
 
 namespace grabcut3d {

@@ -14,10 +14,10 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 
-#include "grabcut3d/algorithm/error.h"
 #include "grabcut3d/algorithm/detail/mesh_errors.h"
-#include "mesh_view_access.h"
 #include "grabcut3d/algorithm/detail/polygon_geometry.h"
+#include "grabcut3d/algorithm/error.h"
+#include "mesh_view_access.h"
 
 namespace grabcut3d {
 

@@ -3,8 +3,8 @@
 #include <iostream>
 
 #include <grabcut3d/grabcut3d_mesh.h>
-#include <grabcut3d/mesh/mesh_conversion.h>
 #include <grabcut3d/io.h>
+#include <grabcut3d/mesh/mesh_conversion.h>
 #include <grabcut3d/prompt_io.h>
 #include <grabcut3d/synthetic/synthetic_scene.h>
 

@@ -1,6 +1,6 @@
 #pragma once
 
-// Forwarding header: the unit moved to grabcut3d/cloud/grabcut3d_cloud.h; this name keeps working for
-// existing code.
+// Forwarding header: the unit moved to grabcut3d/cloud/grabcut3d_cloud.h; this name keeps working
+// for existing code.
 
 #include "grabcut3d/cloud/grabcut3d_cloud.h"

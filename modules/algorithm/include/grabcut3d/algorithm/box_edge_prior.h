@@ -7,6 +7,8 @@
 
 #include "grabcut3d/algorithm/box_prompt.h"
 #include "grabcut3d/algorithm/edge_weights.h"
+#include "grabcut3d/algorithm/node_mask.h"
+#include "grabcut3d/algorithm/parameters.h"
 #include "grabcut3d/algorithm/surface_graph.h"
 
 namespace grabcut3d {
@@ -15,7 +17,7 @@ namespace grabcut3d {
 /// edge cuts through (it goes on, without a crease, outside the frustum) is a neighbour or the
 /// support, not the target. The 2D analogue is the bounding-box prior of Lempitsky et al.
 /// (ICCV 2009); LCCP's box rule (drop segments that reach the box's margin) is its segment
-/// version. Not in Meyer and Do's paper; Parameters::box_edge_max_distance = 0 turns it off.
+/// version. Not in Meyer and Do's paper; Parameters::BoxEdge::max_distance = 0 turns it off.
 
 /// The object nodes that continue a surface the box cuts. A flood starts at the nodes outside
 /// `initial_foreground` (the hard background beyond the frustum) and runs through the
@@ -53,5 +55,27 @@ std::vector<std::uint8_t> dropSurfaceCrossingTheBox(
     const std::vector<std::uint8_t>& initial_foreground, const std::vector<std::uint8_t>& labels,
     const std::vector<BoxPrompt>& boxes, double max_distance, double min_span,
     const std::vector<std::int32_t>& always_keep = {});
+
+/// The prior as a stage of the refinement: built once per segmentation, applied after each cut.
+/// Inactive (apply returns the labels) without boxes or with BoxEdge::max_distance 0.
+class BoxEdgePrior {
+ public:
+  /// `inside`: the box's F with the object clicks' discs (a disc that pokes out of the frustum
+  /// is the user's object, not a surface the box cuts); `always_keep`: the object-clicked nodes.
+  BoxEdgePrior(const SurfaceGraph& graph, const EdgeWeights& weights, NodeMask inside,
+               const std::vector<BoxPrompt>& boxes, const Parameters::BoxEdge& parameters,
+               std::vector<std::int32_t> always_keep);
+  bool active() const { return active_; }
+  NodeMask apply(NodeMask labels) const;
+
+ private:
+  const SurfaceGraph& graph_;
+  const EdgeWeights& weights_;
+  NodeMask inside_;
+  const std::vector<BoxPrompt>& boxes_;
+  Parameters::BoxEdge parameters_;
+  std::vector<std::int32_t> always_keep_;
+  bool active_;
+};
 
 }  // namespace grabcut3d

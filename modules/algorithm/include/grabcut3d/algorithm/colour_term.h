@@ -9,7 +9,7 @@
 namespace grabcut3d {
 
 /// The colour term of the refinement, in the spirit of 2D GrabCut (Rother et al. 2004): at
-/// each refinement a Gaussian mixture (colour_model.h, Parameters::colour_components) is fitted
+/// each refinement a Gaussian mixture (colour_model.h, Parameters::Colour::components) is fitted
 /// to the colours of the current object F and one to the colours of the rest, and each node of
 /// F pays, on top of the geometric data term,
 ///   label 1 (object):  colour_weight * (1 - P(c)),   label 0 (rest):  colour_weight * P(c),

@@ -3,6 +3,10 @@
 #include <cstdint>
 #include <vector>
 
+#include "grabcut3d/algorithm/colour_term.h"
+#include "grabcut3d/algorithm/data_term.h"
+#include "grabcut3d/algorithm/node_mask.h"
+#include "grabcut3d/algorithm/parameters.h"
 #include "grabcut3d/algorithm/surface_graph.h"
 
 namespace grabcut3d {
@@ -32,11 +36,33 @@ namespace grabcut3d {
 /// them background, sum over the part of 1 - exp(-G / sigma_u): the part that is deepest
 /// inside the box's evidence, not merely the biggest (on Kinect scenes a patch of table cut
 /// loose by noise can outgrow the object). This is not in Meyer and Do's paper;
-/// Parameters::keep_largest_component turns it off.
+/// Parameters::ComponentFilter::enabled turns it off.
 std::vector<std::uint8_t> keepLargestComponent(const SurfaceGraph& graph,
                                                const std::vector<std::uint8_t>& labels,
                                                const std::vector<double>& weight = {},
                                                double hole_bridge = 0.0,
                                                const std::vector<std::int32_t>& always_keep = {});
+
+/// The filter as a stage of the refinement: built once per segmentation, applied after each cut
+/// (after the box-edge prior). Parts are weighed by the data term's cost of calling them
+/// background (and the colour term's case for the object, when active), times the visibility
+/// factors. Inactive (apply returns the labels) when ComponentFilter::enabled is false.
+class ComponentFilter {
+ public:
+  /// `link_length`: medianLinkLength of F, the unit of hole_bridge_links; `visibility`: per-node
+  /// factors of the part weights (empty: all 1); `always_keep`: the object-clicked nodes.
+  ComponentFilter(const SurfaceGraph& graph, const Parameters::ComponentFilter& parameters,
+                  double link_length, std::vector<double> visibility,
+                  std::vector<std::int32_t> always_keep);
+  bool active() const { return enabled_; }
+  NodeMask apply(const NodeMask& labels, const DataTerm& data, const ColourTerm& colour) const;
+
+ private:
+  const SurfaceGraph& graph_;
+  bool enabled_;
+  double hole_bridge_;
+  std::vector<double> visibility_;
+  std::vector<std::int32_t> always_keep_;
+};
 
 }  // namespace grabcut3d

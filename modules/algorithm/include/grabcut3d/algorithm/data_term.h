@@ -15,7 +15,7 @@ struct DataTerm {
   /// 0 on B, +infinity for faces of F that no path joins to B (a part of F with no B around).
   std::vector<double> path_distance;
   /// U(l = 0) = 1 - exp(-G / sigma_u) with G = g / <g>, for nodes of F (sigma_u times
-  /// Parameters::filtered_sigma_u_factor where EdgeWeights::normals_filtered); 0 on B (their cost
+  /// Parameters::Energy::filtered_sigma_u_factor where EdgeWeights::normals_filtered); 0 on B (their cost
   /// of the label 1 is the constant K, kept by the solver).
   std::vector<double> background_cost;
   double mean_path_distance = 0.0;  ///< <g>, over the nodes of F with a finite g
@@ -25,7 +25,7 @@ struct DataTerm {
   /// The nodes of F with a finite g in the order Dijkstra settled them (increasing g).
   std::vector<std::int32_t> settle_order;
   /// U(l = 1) of nodes of F: empty (0 everywhere, the paper's term) unless background clicks
-  /// add their evidence (GrabCutSolver::segment with clicks, Parameters::click_background_reach).
+  /// add their evidence (GrabCutSolver::segment with clicks, Parameters::Clicks::background_reach).
   std::vector<double> object_cost;
 };
 

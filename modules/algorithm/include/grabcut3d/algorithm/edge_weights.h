@@ -30,8 +30,8 @@ struct EdgeWeights {
   double mean_geodesic = 0.0;      ///< <d_delta>
   double mean_angular = 0.0;       ///< <d_theta>
   std::int64_t normalising_links = 0;  ///< undirected links the means were taken over
-  /// d_theta came from filtered normals (Parameters::normal_filter_iterations: the region was
-  /// terraced); the data term then uses sigma_u * Parameters::filtered_sigma_u_factor.
+  /// d_theta came from filtered normals (Parameters::NormalFilter::iterations: the region was
+  /// terraced); the data term then uses sigma_u * Parameters::Energy::filtered_sigma_u_factor.
   bool normals_filtered = false;
 };
 

@@ -12,7 +12,7 @@ namespace grabcut3d {
 
 /// The median length (geodesic) of the links with an end in `nodes` (one flag per node; empty:
 /// all links), 0 when there is none: the sampling distance of the surface, the unit of
-/// Parameters::hole_bridge_links. The solver passes F, whose links are the same in the box
+/// Parameters::ComponentFilter::hole_bridge_links. The solver passes F, whose links are the same in the box
 /// region's graph and in the whole mesh's.
 double medianLinkLength(const SurfaceGraph& graph, const std::vector<std::uint8_t>& nodes = {});
 

@@ -20,7 +20,7 @@ namespace grabcut3d {
 ///                    the point distance for clouds
 ///   colours      n/0 optional per-node RGB in [0, 1]: a face's is the mean of its vertices'
 ///                    colours, a point's its own; empty when the input has no colour (then the
-///                    colour term, Parameters::colour_weight, is inactive)
+///                    colour term, Parameters::Colour::weight, is inactive)
 /// Links of a node are sorted by neighbour index and appear once per neighbour, so the graph
 /// is simple and symmetric: j in N(i) iff i in N(j), with equal geodesic both ways.
 struct SurfaceGraph {

@@ -26,4 +26,14 @@ std::vector<std::uint8_t> visibleInBoxes(const std::vector<Eigen::Vector3d>& poi
                                          const std::vector<BoxPrompt>& boxes, double thickness,
                                          double points_per_cell = 4.0);
 
+/// The component filter's per-node weight factors (a stage of GrabCutSolver::segment): 1 where
+/// a box camera sees the node of `foreground` (visibleInBoxes, thickness `thickness`),
+/// `hidden_weight` where it is hidden behind nearer surface of the box: the user drew the box
+/// around what they saw, not around a neighbour hidden behind it. Empty (all alike) without
+/// boxes or with hidden_weight 1.
+std::vector<double> visibilityFactors(const std::vector<Eigen::Vector3d>& points,
+                                      const std::vector<std::uint8_t>& foreground,
+                                      const std::vector<BoxPrompt>& boxes, double thickness,
+                                      double hidden_weight);
+
 }  // namespace grabcut3d

@@ -9,9 +9,9 @@
 #include <pcl/point_types.h>
 
 #include "grabcut3d/algorithm/box_prompt.h"
-#include "grabcut3d/cloud/cloud_graph.h"
 #include "grabcut3d/algorithm/parameters.h"
 #include "grabcut3d/algorithm/segmentation.h"
+#include "grabcut3d/cloud/cloud_graph.h"
 
 namespace grabcut3d {
 

@@ -6,8 +6,8 @@
 
 #include "grabcut3d/algorithm/box_prompt.h"
 #include "grabcut3d/algorithm/click_prompt.h"
-#include "grabcut3d/mesh/mesh_view.h"
 #include "grabcut3d/algorithm/surface_graph.h"
+#include "grabcut3d/mesh/mesh_view.h"
 
 namespace grabcut3d {
 

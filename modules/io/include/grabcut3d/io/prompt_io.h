@@ -23,12 +23,14 @@ namespace grabcut3d {
 /// naming the source and the JSON path of the problem (e.g. "boxes[1].camera.fx: expected a
 /// number", "clicks[2].pixel: expected an array of 2 numbers"). Every box is validated with
 /// validateBoxPrompt, every click with validateClick.
-struct Prompt {
+/// What a prompt file holds: clicks as pixels of a camera (the solver's Prompt, algorithm/prompt.h,
+/// has them resolved to nodes: GrabCut3DMesh::setClicks does that).
+struct PromptFile {
   std::vector<BoxPrompt> boxes;
   std::vector<Click> clicks;
 };
-Prompt parsePromptWithClicks(const std::string& text, const std::string& source);
-Prompt readPromptWithClicks(const std::string& path);
+PromptFile parsePromptWithClicks(const std::string& text, const std::string& source);
+PromptFile readPromptWithClicks(const std::string& path);
 /// The boxes alone (the clicks are checked all the same).
 std::vector<BoxPrompt> parsePrompt(const std::string& text, const std::string& source);
 std::vector<BoxPrompt> readPrompt(const std::string& path);

@@ -5,8 +5,8 @@
 
 #include "grabcut3d/algorithm/box_prompt.h"
 #include "grabcut3d/algorithm/mesh_graph.h"
-#include "grabcut3d/mesh/mesh_view.h"
 #include "grabcut3d/algorithm/segmentation.h"
+#include "grabcut3d/mesh/mesh_view.h"
 
 namespace grabcut3d {
 

@@ -9,13 +9,13 @@
 #include <vtkSmartPointer.h>
 
 #include "grabcut3d/algorithm/box_prompt.h"
-#include "grabcut3d/mesh/box_region.h"
 #include "grabcut3d/algorithm/click_prompt.h"
 #include "grabcut3d/algorithm/mesh_graph.h"
-#include "grabcut3d/mesh/mesh_view.h"
 #include "grabcut3d/algorithm/parameters.h"
 #include "grabcut3d/algorithm/segmentation.h"
 #include "grabcut3d/algorithm/surface_graph.h"
+#include "grabcut3d/mesh/box_region.h"
+#include "grabcut3d/mesh/mesh_view.h"
 
 class vtkPolyData;
 
@@ -32,7 +32,7 @@ namespace grabcut3d {
 ///
 /// Colour: when the input has vertex colours (a PCL mesh's rgb / rgba field, VTK's unsigned
 /// char point scalars), each face gets the mean of its vertices' colours, and
-/// Parameters::colour_weight > 0 turns the colour term on (colour_term.h).
+/// Parameters::Colour::weight > 0 turns the colour term on (colour_term.h).
 ///
 /// Only the faces inside the boxes' frusta and the faces sharing an edge with them take part
 /// (the rest is hard background), so the cost follows the box, not the scene: the mesh is read
@@ -64,7 +64,7 @@ class GrabCut3DMesh {
   const std::vector<BoxPrompt>& getBoxes() const { return boxes_; }
 
   /// Corrective clicks after the boxes (click_prompt.h): each picks the face its pixel's ray
-  /// hits first, and that face with its geodesic disc (Parameters::click_radius_links) takes the
+  /// hits first, and that face with its geodesic disc (Parameters::Clicks::radius_links) takes the
   /// click's label in the next segment() (GrabCutSolver::segment with clicks). A click whose ray
   /// hits no face makes segment() throw Error naming the click ("click 2: ..."). Clicks need a
   /// mesh input (setInputMesh, setInputPolyData): a user's graph has no faces to pick.

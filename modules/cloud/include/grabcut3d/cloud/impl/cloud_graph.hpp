@@ -28,7 +28,7 @@ CloudGraph buildCloudGraph(const pcl::PointCloud<PointT>& cloud, const pcl::Indi
       result = buildCloudGraph(xyz, nullptr, indices, options);
     }
     if constexpr (pcl::traits::has_color_v<PointT>) {
-      // The colour term's per-node colours (Parameters::colour_weight).
+      // The colour term's per-node colours (Parameters::Colour::weight).
       result.graph.colours.resize(result.point_of_node.size());
       for (std::size_t k = 0; k < result.point_of_node.size(); ++k) {
         const PointT& p = cloud[result.point_of_node[k]];

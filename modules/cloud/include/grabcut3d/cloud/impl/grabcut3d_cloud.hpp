@@ -1,8 +1,8 @@
 #pragma once
 
 #include "grabcut3d/algorithm/error.h"
-#include "grabcut3d/cloud/grabcut3d_cloud.h"
 #include "grabcut3d/algorithm/stopwatch.h"
+#include "grabcut3d/cloud/grabcut3d_cloud.h"
 
 namespace grabcut3d {
 
@@ -47,7 +47,7 @@ void GrabCut3DCloud<PointT>::prepare() {
 template <typename PointT>
 void GrabCut3DCloud<PointT>::segment(pcl::PointIndices& object) {
   prepare();
-  result_ = GrabCutSolver(surface_, parameters_).segment(boxes_);
+  result_ = GrabCutSolver(surface_, parameters_).segment(Prompt::ofBoxes(boxes_));
   result_.timings.insert(result_.timings.begin(), graph_timings_.begin(), graph_timings_.end());
   graph_timings_.clear();
   Stopwatch watch;

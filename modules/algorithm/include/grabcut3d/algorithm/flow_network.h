@@ -1,0 +1,81 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "grabcut3d/algorithm/colour_term.h"
+#include "grabcut3d/algorithm/data_term.h"
+#include "grabcut3d/algorithm/edge_weights.h"
+#include "grabcut3d/algorithm/max_flow.h"
+#include "grabcut3d/algorithm/node_mask.h"
+#include "grabcut3d/algorithm/parameters.h"
+#include "grabcut3d/algorithm/surface_graph.h"
+
+namespace grabcut3d {
+
+/// A flow network as plain arrays, for handing it to other max-flow solvers (the bench).
+///   nodes                     number of flow nodes
+///   tail, head, capacity   e  an edge per link between flow nodes, the capacity both ways
+///   source, sink           n  terminal capacities
+///   warm_order, warm_downhill the warm start (MaxFlow::setWarmStart)
+struct FlowNetworkArrays {
+  int nodes = 0;
+  std::vector<int> tail, head;
+  std::vector<double> capacity;
+  std::vector<double> source, sink;
+  std::vector<int> warm_order, warm_downhill;
+};
+
+/// The s-t network of the cut: source = object, sink = rest. With hard background (K = inf)
+/// only the foreground it is built for takes part; the links from it to B become sink capacity,
+/// since B is fixed to 0. Nodes that later leave F stay in the network, pinned to the sink.
+/// Built once per segmentation: only the terminal capacities change between iterations.
+/// The graph and weights must outlive the network.
+class FlowNetwork {
+ public:
+  FlowNetwork(const SurfaceGraph& graph, const EdgeWeights& weights, const NodeMask& foreground,
+              const Parameters::Energy& energy);
+
+  /// Terminal capacities for the data term of `foreground`: cutting source->f pays U(0) of F's
+  /// nodes, cutting f->sink pays the label 1 (K on B, the links into fixed background on F).
+  /// The colour term's two costs enter as their difference on one side (the same cut, less
+  /// flow). Constrained nodes are tied to their terminal by an infinite capacity.
+  void setCapacities(const DataTerm& data, const ColourTerm& colour, const NodeMask& foreground,
+                     const NodeConstraints& constraints);
+
+  /// Routes the source supply along the data term's shortest paths towards B before the first
+  /// search: that is where the flow has to go, and it spares the solver long augmenting paths.
+  void setWarmStart(const DataTerm& data);
+
+  /// The minimum cut's flow value.
+  double solve();
+
+  /// Per graph node: 1 on the source side of the last solve.
+  NodeMask labels() const;
+
+  int numFlowNodes() const { return static_cast<int>(graph_node_.size()); }
+
+  /// The network with the capacities of `data` (no colour, no constraints) and its warm start,
+  /// as arrays: exactly what setCapacities and setWarmStart give this network's solver.
+  FlowNetworkArrays arrays(const DataTerm& data, const NodeMask& foreground) const;
+
+ private:
+  template <typename Visit>
+  void forEachLink(Visit&& visit) const;
+  void terminalCapacities(std::size_t v, const DataTerm& data, const ColourTerm& colour,
+                          const NodeMask& foreground, const NodeConstraints& constraints,
+                          double& source, double& sink) const;
+  void warmStart(const DataTerm& data, std::vector<int>& order, std::vector<int>& downhill) const;
+
+  const SurfaceGraph& graph_;
+  const EdgeWeights& weights_;
+  double gamma_;
+  bool hard_background_;
+  double background_cost_;
+  std::vector<std::int32_t> flow_node_;   // per graph node, -1 when fixed to background
+  std::vector<std::int32_t> graph_node_;  // per flow node
+  std::vector<double> boundary_capacity_;
+  MaxFlow flow_;
+};
+
+}  // namespace grabcut3d

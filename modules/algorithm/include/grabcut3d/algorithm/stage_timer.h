@@ -1,0 +1,53 @@
+#pragma once
+
+#include <chrono>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace grabcut3d {
+
+/// Seconds spent per stage, in the order the stages first ran.
+using StageTimings = std::vector<std::pair<std::string, double>>;
+
+/// Times named stages into a StageTimings: `auto timing = timer.stage("max_flow");` adds the
+/// seconds until the end of the scope (or until timing.stop()) to that entry, created on first
+/// use and summed over repeats (the refinement's iterations).
+class StageTimer {
+ public:
+  explicit StageTimer(StageTimings& timings) : timings_(timings) {}
+
+  class Scope {
+   public:
+    Scope(StageTimings& timings, std::size_t entry)
+        : timings_(timings), entry_(entry), start_(std::chrono::steady_clock::now()) {}
+    Scope(const Scope&) = delete;
+    Scope& operator=(const Scope&) = delete;
+    ~Scope() { stop(); }
+    /// Ends the stage before the end of the scope.
+    void stop() {
+      if (stopped_) return;
+      stopped_ = true;
+      timings_[entry_].second +=
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    }
+
+   private:
+    StageTimings& timings_;
+    std::size_t entry_;
+    std::chrono::steady_clock::time_point start_;
+    bool stopped_ = false;
+  };
+
+  Scope stage(const std::string& name) {
+    std::size_t entry = 0;
+    while (entry < timings_.size() && timings_[entry].first != name) ++entry;
+    if (entry == timings_.size()) timings_.emplace_back(name, 0.0);
+    return Scope(timings_, entry);
+  }
+
+ private:
+  StageTimings& timings_;
+};
+
+}  // namespace grabcut3d
