@@ -10,4 +10,4 @@ grabcut3d_add_module(evaluation
     src/prompt_protocol.cpp
     src/rand_index.cpp
     src/segmentation_comparison.cpp
-  PUBLIC_DEPENDS grabcut3d::core)
+  PUBLIC_DEPENDS grabcut3d::algorithm grabcut3d::mesh)

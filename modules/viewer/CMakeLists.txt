@@ -11,8 +11,9 @@ grabcut3d_add_module(viewer
     src/scene_view.cpp
     src/vtk_camera.cpp
   PUBLIC_DEPENDS
-    grabcut3d::core VTK::RenderingCore
+    grabcut3d::algorithm VTK::RenderingCore
   PRIVATE_DEPENDS
-    VTK::CommonTransforms VTK::FiltersCore VTK::IOImage VTK::RenderingOpenGL2 ${X11_X11_LIB})
+    grabcut3d::io VTK::CommonTransforms VTK::FiltersCore VTK::IOImage VTK::RenderingOpenGL2
+    ${X11_X11_LIB})
 target_include_directories(grabcut3d_viewer PRIVATE ${X11_X11_INCLUDE_PATH})
 vtk_module_autoinit(TARGETS grabcut3d_viewer MODULES VTK::RenderingCore VTK::RenderingOpenGL2)

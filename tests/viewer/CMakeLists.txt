@@ -9,7 +9,8 @@ vtk_module_autoinit(TARGETS test_viewer MODULES VTK::RenderingCore VTK::Renderin
 if(GRABCUT3D_BUILD_APPS)
   add_executable(test_viewer_apps test_viewer_apps.cpp)
   target_link_libraries(test_viewer_apps PRIVATE
-    grabcut3d::viewer grabcut3d::synthetic grabcut3d::evaluation VTK::IOImage GTest::gtest_main)
+    grabcut3d::viewer grabcut3d::synthetic grabcut3d::evaluation grabcut3d::io VTK::IOImage
+    GTest::gtest_main)
   target_compile_definitions(test_viewer_apps PRIVATE
     GRABCUT3D_VIEWER_EXE="$<TARGET_FILE:grabcut3d_viewer_app>"
     GRABCUT3D_CLI_EXE="$<TARGET_FILE:grabcut3d>")
