@@ -1,11 +1,16 @@
-// Extracts an object of a generated scene through the installed libraries, as code written
-// before the modules were split does: grabcut3d::core and the old header names.
+// Extracts an object of a generated scene through the installed libraries. Built twice: with
+// GRABCUT3D_OLD_NAMES as code written before the modules were split (grabcut3d::core and the
+// old header names), and without, one target per module and grabcut3d/<module>/<unit>.h.
 #include <iostream>
 
+#ifdef GRABCUT3D_OLD_NAMES
 #include <grabcut3d/grabcut3d_mesh.h>
 #include <grabcut3d/io.h>
-#include <grabcut3d/mesh/mesh_conversion.h>
 #include <grabcut3d/prompt_io.h>
+#else
+#include <grabcut3d/mesh/grabcut3d_mesh.h>
+#endif
+#include <grabcut3d/mesh/mesh_conversion.h>
 #include <grabcut3d/synthetic/synthetic_scene.h>
 
 int main() {
