@@ -28,6 +28,7 @@
 #include "grabcut3d/io/mesh_io.h"
 #include "grabcut3d/mesh/grabcut3d_mesh.h"
 #include "grabcut3d/mesh/mesh_conversion.h"
+#include "parameter_options.h"
 
 namespace grabcut3d::cli {
 
@@ -194,16 +195,12 @@ int runCapture(const std::vector<std::string>& arguments) {
       "rect", po::value(&rect_text)->required(), "the box u0,v0,u1,v1 in pixels")(
       "frame", po::value(&frame_number), "the frame to process (default 0)")(
       "all", po::bool_switch(&all), "every frame, following the object")(
-      "output", po::value(&folder)->required(), "output folder (created if missing)")(
-      "gamma", po::value(&parameters.energy.gamma)->default_value(parameters.energy.gamma),
-      "smoothness weight")(
-      "sigma-v", po::value(&parameters.energy.sigma_v)->default_value(parameters.energy.sigma_v),
-      "smoothness scale")(
-      "sigma-u", po::value(&parameters.energy.sigma_u)->default_value(parameters.energy.sigma_u),
-      "data term scale")(
-      "colour-weight",
-      po::value(&parameters.colour.weight)->default_value(parameters.colour.weight),
-      "weight of the colour term (0 = off; needs vertex colours)");
+      "output", po::value(&folder)->required(), "output folder (created if missing)");
+  // A capture has no clicks: every parameter but theirs.
+  po::options_description parameter_options("parameters (docs/parameters.md)");
+  apps::addParameterOptions(parameter_options, parameters, apps::ParameterDefaults::kShown,
+                            apps::notInGroup("clicks"));
+  options.add(parameter_options);
   if (!parseArguments(options, arguments)) return 0;
   validateParameters(parameters);
   const bool frame_given = std::find_if(arguments.begin(), arguments.end(), [](const auto& a) {

@@ -14,6 +14,7 @@
 #include "grabcut3d/io/mesh_io.h"
 #include "grabcut3d/io/prompt_io.h"
 #include "grabcut3d/mesh/grabcut3d_mesh.h"
+#include "parameter_options.h"
 
 namespace grabcut3d::cli {
 
@@ -36,22 +37,10 @@ int runSegment(const std::vector<std::string>& arguments) {
       "output", po::value(&output_path), "output: the object as a binary PLY mesh")(
       "report", po::value(&report_path), "output: JSON report (counts, energy, timings)")(
       "truth", po::value(&truth_path), "per-face ground-truth ids: print the IoU")(
-      "object", po::value(&truth_object)->default_value(1), "the id of the object in --truth")(
-      "gamma", po::value(&parameters.energy.gamma)->default_value(parameters.energy.gamma),
-      "smoothness weight")(
-      "sigma-v", po::value(&parameters.energy.sigma_v)->default_value(parameters.energy.sigma_v),
-      "smoothness scale")(
-      "sigma-u", po::value(&parameters.energy.sigma_u)->default_value(parameters.energy.sigma_u),
-      "data term scale")(
-      "max-iterations",
-      po::value(&parameters.max_iterations)->default_value(parameters.max_iterations),
-      "cap on refinement iterations")(
-      "colour-weight",
-      po::value(&parameters.colour.weight)->default_value(parameters.colour.weight),
-      "weight of the colour term (0 = off; needs vertex colours)")(
-      "click-radius",
-      po::value(&parameters.clicks.radius_links)->default_value(parameters.clicks.radius_links),
-      "radius of a click's disc, in median link lengths");
+      "object", po::value(&truth_object)->default_value(1), "the id of the object in --truth");
+  po::options_description parameter_options("parameters (docs/parameters.md)");
+  apps::addParameterOptions(parameter_options, parameters, apps::ParameterDefaults::kShown);
+  options.add(parameter_options);
   if (!parseArguments(options, arguments)) return 0;
   validateParameters(parameters);
 

@@ -23,6 +23,7 @@
 #include "grabcut3d/evaluation/segmentation_comparison.h"
 #include "grabcut3d/io/mesh_io.h"
 #include "methods.h"
+#include "parameter_options.h"
 #include "report.h"
 #include "suites.h"
 
@@ -270,18 +271,7 @@ int main(int argc, char** argv) try {
       "tune-peers", po::bool_switch(&tune_peers), "also the peers' parameter grids, learn part")(
       "clicks", po::value(&clicks)->implicit_value(5),
       "synthetic, osd: also the corrective-click protocol, up to N clicks (default 5) after "
-      "the box")("click-radius",
-                 po::value(&click_parameters.clicks.radius_links)
-                     ->default_value(click_parameters.clicks.radius_links),
-                 "with --clicks: the click disc's radius in median link lengths")(
-      "click-crease",
-      po::value(&click_parameters.clicks.disc_max_distance)
-          ->default_value(click_parameters.clicks.disc_max_distance),
-      "with --clicks: a disc does not cross links of distance D above this (inf: it does)")(
-      "click-background-reach",
-      po::value(&click_parameters.clicks.background_reach)
-          ->default_value(click_parameters.clicks.background_reach),
-      "with --clicks: the reach of a background click's evidence (0: constraints only)")(
+      "the box")(
       "mincut-radius",
       po::value(&learned.mincut.radius_factor)->default_value(learned.mincut.radius_factor),
       "pcl_mincut radius factor")(
@@ -297,24 +287,13 @@ int main(int argc, char** argv) try {
   // Any of these makes grabcut3d_given: ours with the given values, the library's for the rest.
   po::options_description ours_options(
       "grabcut3d_given (ours with these values, default the library's)");
-  ours_options.add_options()("gamma", po::value(&learned.ours.energy.gamma), "gamma")(
-      "sigma-u", po::value(&learned.ours.energy.sigma_u), "sigma_u")(
-      "filtered-sigma-u", po::value(&learned.ours.energy.filtered_sigma_u_factor),
-      "filtered_sigma_u_factor (1 = sigma_u everywhere)")(
-      "sigma-v", po::value(&learned.ours.energy.sigma_v), "sigma_v")(
-      "hole-bridge", po::value(&learned.ours.component_filter.hole_bridge_links),
-      "hole_bridge_links")("max-iterations", po::value(&learned.ours.max_iterations),
-                           "max_iterations")(
-      "hidden-weight", po::value(&learned.ours.component_filter.hidden_part_weight),
-      "hidden_part_weight")("colour-weight", po::value(&learned.ours.colour.weight),
-                            "colour_weight (0 = off)")(
-      "normal-filter", po::value(&learned.ours.normal_filter.iterations),
-      "normal_filter_iterations (0 = off)")(
-      "normal-filter-sigma", po::value(&learned.ours.normal_filter.sigma), "normal_filter_sigma")(
-      "box-edge", po::value(&learned.ours.box_edge.max_distance),
-      "box_edge_max_distance (0 = off)")(
-      "box-edge-span", po::value(&learned.ours.box_edge.min_span), "box_edge_min_span");
+  apps::addParameterOptions(ours_options, learned.ours, apps::ParameterDefaults::kNone,
+                            apps::notInGroup("clicks"));
   options.add(ours_options);
+  po::options_description click_options("with --clicks: the clicks' parameters");
+  apps::addParameterOptions(click_options, click_parameters, apps::ParameterDefaults::kShown,
+                            apps::inGroup("clicks"));
+  options.add(click_options);
   const std::optional<po::variables_map> parsed = apps::parseArguments(options, argc, argv);
   if (!parsed) return 0;
   const po::variables_map& values = *parsed;

@@ -4,6 +4,12 @@ if(GRABCUT3D_BUILD_APPS)
   add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TARGET_FILE:grabcut3d> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli PROPERTIES TIMEOUT 300 LABELS apps)
 endif()
+# The flags of the parameters the tools share (apps/common/parameter_options.h).
+if(GRABCUT3D_BUILD_APPS)
+  grabcut3d_add_test(test_parameter_options
+    SOURCES test_parameter_options.cpp
+    LIBS grabcut3d_app_common)
+endif()
 add_test(NAME package_consumer
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_package.sh
     ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/consumer)

@@ -59,7 +59,11 @@ generated)
   frame_outputs "$work/file" 0 307200
   cmp -s "$work/file/frame_0.labels.txt" "$work/one/frame_2.labels.txt" &&
     fail "frame 3 and frame 2 gave the same labels"
-  "$cli" capture --help | grep -q -- "--all" || fail "capture --help does not describe --all"
+  # Into a file, not a pipe: grep -q leaves at the first match, and a help text longer than
+  # one write would then end the CLI with SIGPIPE (pipefail).
+  run "$cli" capture --help
+  grep -q -- "--all" "$work/out.txt" || fail "capture --help does not describe --all"
+  grep -q -- "--colour-weight" "$work/out.txt" || fail "capture --help does not list the parameters"
   # The same frames as an OpenNI2 recording, read by OpenNI2's OniFile driver.
   [ -s "$frames/capture.oni" ] || fail "generate --oni wrote no capture.oni"
   run "$cli" capture --input "$frames/capture.oni" --rect "$rect" --all --output "$work/oni"
