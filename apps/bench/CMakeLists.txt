@@ -13,12 +13,12 @@ add_executable(grabcut3d_bench
 find_package(PCL 1.13 REQUIRED COMPONENTS common io segmentation)
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel ChartsCore ViewsContext2D RenderingContextOpenGL2
-  RenderingOpenGL2 RenderingFreeType InteractionStyle IOImage)
+  RenderingOpenGL2 RenderingFreeType InteractionStyle)
 target_link_libraries(grabcut3d_bench PRIVATE
   grabcut3d::core grabcut3d::cloud grabcut3d::synthetic ${PCL_LIBRARIES}
   VTK::CommonCore VTK::CommonDataModel VTK::ChartsCore VTK::ViewsContext2D
   VTK::RenderingContextOpenGL2 VTK::RenderingOpenGL2 VTK::RenderingFreeType
-  VTK::InteractionStyle VTK::IOImage grabcut3d_app_common nlohmann_json::nlohmann_json)
+  VTK::InteractionStyle grabcut3d_app_common nlohmann_json::nlohmann_json)
 target_include_directories(grabcut3d_bench PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_options(grabcut3d_bench PRIVATE -Wall -Wextra)
 vtk_module_autoinit(TARGETS grabcut3d_bench MODULES

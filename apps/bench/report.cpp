@@ -15,7 +15,6 @@
 #include <vtkContextView.h>
 #include <vtkDoubleArray.h>
 #include <vtkNew.h>
-#include <vtkPNGWriter.h>
 #include <vtkPen.h>
 #include <vtkPlot.h>
 #include <vtkPlotPoints.h>
@@ -24,6 +23,9 @@
 #include <vtkTable.h>
 #include <vtkTextProperty.h>
 #include <vtkWindowToImageFilter.h>
+
+#include "grabcut3d/algorithm/error.h"
+#include "rgb_image.h"
 
 namespace grabcut3d::bench {
 
@@ -408,12 +410,10 @@ bool writePlot(const nlohmann::json& report, const std::string& path, std::strin
   grab->SetInput(view->GetRenderWindow());
   grab->ReadFrontBufferOff();
   grab->Update();
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetFileName(path.c_str());
-  writer->SetInputConnection(grab->GetOutputPort());
-  writer->Write();
-  if (writer->GetErrorCode() != 0) {
-    message = path + ": the PNG could not be written";
+  try {
+    apps::writePNG(grab->GetOutput(), path);
+  } catch (const Error& error) {
+    message = error.what();
     return false;
   }
   message = "plot: " + path;

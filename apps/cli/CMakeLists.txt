@@ -7,7 +7,7 @@ add_executable(grabcut3d
   segment_command.cpp)
 target_link_libraries(grabcut3d PRIVATE
   grabcut3d::core grabcut3d::cloud grabcut3d::synthetic grabcut3d::evaluation grabcut3d::viewer
-  VTK::IOImage VTK::RenderingCore VTK::RenderingOpenGL2
+  VTK::RenderingCore VTK::RenderingOpenGL2
   grabcut3d_app_common nlohmann_json::nlohmann_json)
 target_compile_options(grabcut3d PRIVATE -Wall -Wextra)
 # `render` creates render windows: VTK's object factories pick the OpenGL implementation.

@@ -11,12 +11,11 @@ add_executable(grabcut3d_eval
   suite_osd.cpp
   suite_psb.cpp
   suite_synthetic.cpp)
-# The peers come from PCL's segmentation and surface modules; the plots from VTK's PNG writer.
+# The peers come from PCL's segmentation and surface modules; the pictures from the tools' own
+# drawing (common/rgb_image.h).
 find_package(PCL 1.13 REQUIRED COMPONENTS common io search segmentation surface)
-find_package(VTK 9.1 REQUIRED COMPONENTS CommonDataModel IOImage)
 target_link_libraries(grabcut3d_eval PRIVATE
   grabcut3d::core grabcut3d::cloud grabcut3d::evaluation ${PCL_LIBRARIES}
-  VTK::CommonDataModel VTK::IOImage
   grabcut3d_app_common nlohmann_json::nlohmann_json)
 target_include_directories(grabcut3d_eval PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_options(grabcut3d_eval PRIVATE -Wall -Wextra)
