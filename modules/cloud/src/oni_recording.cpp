@@ -316,7 +316,11 @@ void playRecording(const std::string& path, const OpenNI2FrameCallback& each) {
     throw Error(path + ": OpenNI2 cannot open it: " + openniError());
   openni::PlaybackControl* control = playback.device.getPlaybackControl();
   if (control == nullptr) throw Error(path + ": OpenNI2 opened it, but not as a recording");
-  control->setRepeatEnabled(false);
+  // Repeat on, although every frame is read once: with it off, OniFile's player thread crashes
+  // now and then at the end of the file (the recording tests' process, run 30 times: 4 and 7
+  // crashes in two tries; 80 runs with it on: none). A frame index that goes back means the
+  // player started over: the recording held fewer frames than it says.
+  control->setRepeatEnabled(true);
   control->setSpeed(-1.0f);  // manual: one record per request
   openni::VideoStream &depth = playback.depth, &colour = playback.colour;
   if (!playback.device.hasSensor(openni::SENSOR_DEPTH) ||
@@ -362,7 +366,7 @@ void playRecording(const std::string& path, const OpenNI2FrameCallback& each) {
   std::vector<std::uint16_t> pending_depth;
   std::uint64_t pending_time = 0;
   std::vector<unsigned char> last_colour;
-  int depth_read = 0, colour_read = 0;
+  int depth_read = 0, colour_read = 0, last_index[2] = {-1, -1};
   std::size_t handed = 0;
   bool wanted = true;
   auto hand = [&](const std::vector<unsigned char>& rgb) {
@@ -390,6 +394,8 @@ void playRecording(const std::string& path, const OpenNI2FrameCallback& each) {
     openni::VideoFrameRef frame;
     if (streams[ready]->readFrame(&frame) != openni::STATUS_OK || !frame.isValid())
       throw frameError("OpenNI2 cannot read it");
+    if (frame.getFrameIndex() <= last_index[ready]) break;  // the player started over
+    last_index[ready] = frame.getFrameIndex();
     if (frame.getWidth() != width || frame.getHeight() != height)
       throw frameError(std::to_string(frame.getWidth()) + " x " +
                        std::to_string(frame.getHeight()) + ", not the stream's " +
