@@ -1,9 +1,11 @@
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
-# What the programs share: the command-line step (common/command_line.h), the flags of the
-# parameters (common/parameter_options.h), and pictures drawn pixel by pixel with their PNG
-# writer (common/rgb_image.h: the frame overlays and the eval's plot).
+# What the programs share: the command-line step and the dispatch of subcommands
+# (common/command_line.h), the flags of the parameters (common/parameter_options.h), and
+# pictures drawn pixel by pixel with their PNG writer (common/rgb_image.h: the frame overlays
+# and the eval's plot).
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonDataModel IOImage)
-add_library(grabcut3d_app_common STATIC common/parameter_options.cpp common/rgb_image.cpp)
+add_library(grabcut3d_app_common STATIC
+  common/command_line.cpp common/parameter_options.cpp common/rgb_image.cpp)
 target_include_directories(grabcut3d_app_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
 target_link_libraries(grabcut3d_app_common
   PUBLIC grabcut3d::algorithm grabcut3d::io Boost::program_options

@@ -8,7 +8,7 @@
 namespace grabcut3d::cli {
 
 // Unknown or missing options throw program_options errors, which main() reports with exit
-// status 2.
+// status 2 (apps::runCommands).
 using apps::parseArguments;
 
 /// Each command takes its own arguments (after the command word) and returns the exit status:

@@ -1,7 +1,9 @@
 #pragma once
 
-// The command-line step every grabcut3d program shares (boost::program_options).
+// The command-line step every grabcut3d program shares (boost::program_options), and the
+// dispatch of the programs made of subcommands (grabcut3d, grabcut3d_bench).
 
+#include <functional>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -38,5 +40,23 @@ inline std::optional<boost::program_options::variables_map> parseArguments(
     const boost::program_options::positional_options_description& positional = {}) {
   return parseArguments(options, std::vector<std::string>(argv + 1, argv + argc), positional);
 }
+
+/// A subcommand: its name, a line for the usage, and what runs it (given the arguments after
+/// its name; returns the exit status).
+struct Command {
+  std::string name;
+  std::string summary;
+  std::function<int(const std::vector<std::string>& arguments)> run;
+};
+
+/// `program COMMAND [OPTIONS]`: runs the command argv[1] names with the arguments after it and
+/// returns its status. The usage is "usage: program COMMAND [OPTIONS]", `description`, the
+/// commands with their summaries and how to get a command's options: on stdout with status 0
+/// for --help, -h or help, on stderr with status 2 for no command or an unknown one. What a
+/// command throws is reported on stderr as "program command: message": grabcut3d::Error and
+/// program_options errors (with "(see --help)") and any other std::exception give status 2,
+/// std::bad_alloc "out of memory" and 3.
+int runCommands(const std::string& program, const std::string& description,
+                const std::vector<Command>& commands, int argc, char** argv);
 
 }  // namespace grabcut3d::apps
