@@ -1,7 +1,8 @@
 # grabcut3d_bench (issue 5): ours against a paper-faithful baseline built from VTK and Boost, and
-# our max-flow against Boost's and PCL's Boykov-Kolmogorov. Not part of ctest; `cmake --build
-# BUILD --target bench` runs it with its default arguments (under xvfb-run when it is installed:
-# the plot is drawn by VTK's charts, which need a display).
+# our max-flow against Boost's and PCL's Boykov-Kolmogorov (subcommands scale, plot, ply-load,
+# oni-playback). Not part of ctest; `cmake --build BUILD --target bench` runs `scale` with its
+# default arguments (under xvfb-run when it is installed: the plot is drawn by VTK's charts,
+# which need a display).
 add_executable(grabcut3d_bench
   bench.cpp
   baseline.cpp
@@ -9,7 +10,8 @@ add_executable(grabcut3d_bench
   measure.cpp
   oni_playback.cpp
   ply_load.cpp
-  report.cpp)
+  report.cpp
+  scale.cpp)
 find_package(PCL 1.13 REQUIRED COMPONENTS common io segmentation)
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel ChartsCore ViewsContext2D RenderingContextOpenGL2
@@ -32,7 +34,7 @@ else()
   set(bench_command $<TARGET_FILE:grabcut3d_bench>)
 endif()
 add_custom_target(bench
-  COMMAND ${bench_command} --out ${CMAKE_BINARY_DIR}/bench_out
+  COMMAND ${bench_command} scale --out ${CMAKE_BINARY_DIR}/bench_out
   DEPENDS grabcut3d_bench
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
   USES_TERMINAL

@@ -17,6 +17,7 @@
 
 #include "boost_flow.h"
 #include "grabcut3d/algorithm/edge_weights.h"
+#include "grabcut3d/algorithm/stage_timer.h"
 
 namespace grabcut3d::bench {
 
@@ -76,8 +77,9 @@ BaselineResult runBaseline(vtkPolyData* mesh, const std::vector<BoxPrompt>& boxe
     throw std::invalid_argument("baseline: needs hard background (infinite K)");
   }
   BaselineResult result;
-  Stopwatch watch;
+  StageTimer timer(result.timings);
   // --- ingestion: cells, centroids, normals, areas of the whole mesh.
+  auto ingestion = timer.stage("ingestion");
   mesh->BuildCells();
   const vtkIdType n = mesh->GetNumberOfCells();
   if (n != mesh->GetNumberOfPolys()) throw std::invalid_argument("baseline: polygons only");
@@ -90,9 +92,10 @@ BaselineResult runBaseline(vtkPolyData* mesh, const std::vector<BoxPrompt>& boxe
     mesh->GetCellPoints(c, size, ids);
     faceGeometry(points, ids, size, centroid[c], normal[c], area[c]);
   }
-  result.timings.emplace_back("ingestion", watch.lap());
+  ingestion.stop();
 
   // --- frustum: the initial foreground F.
+  auto frustum = timer.stage("frustum");
   std::vector<std::uint8_t> foreground(n, 0);
   for (vtkIdType c = 0; c < n; ++c) {
     bool inside = true;
@@ -100,9 +103,10 @@ BaselineResult runBaseline(vtkPolyData* mesh, const std::vector<BoxPrompt>& boxe
     foreground[c] = inside ? 1 : 0;
     result.initial_foreground += inside ? 1 : 0;
   }
-  result.timings.emplace_back("frustum", watch.lap());
+  frustum.stop();
 
   // --- adjacency: VTK's links, the edge neighbours of every face, d_delta per link.
+  auto adjacency = timer.stage("adjacency");
   mesh->BuildLinks();
   std::vector<std::int64_t> offsets(n + 1, 0);
   std::vector<Link> links;
@@ -137,9 +141,10 @@ BaselineResult runBaseline(vtkPolyData* mesh, const std::vector<BoxPrompt>& boxe
     links.erase(last, links.end());
     offsets[c + 1] = static_cast<std::int64_t>(links.size());
   }
-  result.timings.emplace_back("adjacency", watch.lap());
+  adjacency.stop();
 
   // --- weights: D and the smoothness of every link of the mesh.
+  auto weights = timer.stage("weights");
   const std::size_t m = links.size();
   std::vector<double> distance(m), smoothness(m), angular(m);
   double geodesic_sum = 0.0, angular_sum = 0.0;
@@ -165,15 +170,15 @@ BaselineResult runBaseline(vtkPolyData* mesh, const std::vector<BoxPrompt>& boxe
     smoothness[k] = std::exp(-distance[k] / parameters.energy.sigma_v);
   }
   angular = {};
-  result.timings.emplace_back("weights", watch.lap());
+  weights.stop();
 
-  // --- the refinement loop.
-  double data_seconds = 0.0, build_seconds = 0.0, flow_seconds = 0.0, filter_seconds = 0.0;
+  // --- the refinement loop (each stage summed over the iterations).
   std::vector<std::int32_t> node_of(n, -1);
   std::vector<std::int32_t> face_of;
   std::vector<double> path(n), background_cost(n, 0.0);
   while (result.iterations < parameters.max_iterations) {
     // data term: Dijkstra from a super-source through F.
+    auto data_term = timer.stage("data_term");
     face_of.clear();
     for (vtkIdType f = 0; f < n; ++f) {
       node_of[f] = foreground[f] ? static_cast<std::int32_t>(face_of.size()) : -1;
@@ -213,9 +218,10 @@ BaselineResult runBaseline(vtkPolyData* mesh, const std::vector<BoxPrompt>& boxe
       const double normalised = g[v] == kInfinity ? kInfinity : (mean > 0 ? g[v] / mean : 0);
       background_cost[face_of[v]] = 1.0 - std::exp(-normalised / parameters.energy.sigma_u);
     }
-    data_seconds += watch.lap();
+    data_term.stop();
 
     // graph build: a new Boost flow network over F.
+    auto graph_build = timer.stage("graph_build");
     BoostFlowGraph network(nf);
     for (std::size_t v = 0; v < nf; ++v) {
       const std::int32_t f = face_of[v];
@@ -231,17 +237,19 @@ BaselineResult runBaseline(vtkPolyData* mesh, const std::vector<BoxPrompt>& boxe
       }
       network.setTerminals(v, background_cost[f], sink);
     }
-    build_seconds += watch.lap();
+    graph_build.stop();
 
     // max-flow: Boost's BK, the source side read from its colours.
+    auto max_flow = timer.stage("max_flow");
     const double flow = network.solve();
     if (result.iterations == 0) result.first_flow = flow;
     std::vector<std::uint8_t> labels(n, 0);
     for (std::size_t v = 0; v < nf; ++v) labels[face_of[v]] = network.sourceSide(v) ? 1 : 0;
-    flow_seconds += watch.lap();
+    max_flow.stop();
 
     // component filter: the object's connected part that the data term holds most strongly
     // (largest sum of U(0) = 1 - exp(-G / sigma_u)), as GrabCutSolver applies keepLargestComponent.
+    auto component_filter = timer.stage("component_filter");
     if (parameters.component_filter.enabled) {
       std::vector<std::int32_t> component(n, -1), queue;
       std::int32_t best = -1, components = 0;
@@ -264,22 +272,18 @@ BaselineResult runBaseline(vtkPolyData* mesh, const std::vector<BoxPrompt>& boxe
       }
       for (std::int32_t face : face_of) labels[face] = component[face] == best && best >= 0;
     }
-    filter_seconds += watch.lap();
+    component_filter.stop();
 
     ++result.iterations;
     result.converged = labels == foreground;
     foreground = std::move(labels);
     if (result.converged) break;
   }
-  result.timings.emplace_back("data_term", data_seconds);
-  result.timings.emplace_back("graph_build", build_seconds);
-  result.timings.emplace_back("max_flow", flow_seconds);
-  result.timings.emplace_back("component_filter", filter_seconds);
-  watch.lap();
+  auto output = timer.stage("output");
   for (vtkIdType f = 0; f < n; ++f) {
     if (foreground[f]) result.object.push_back(static_cast<std::int32_t>(f));
   }
-  result.timings.emplace_back("output", watch.lap());
+  output.stop();  // before the result leaves
   return result;
 }
 

@@ -6,15 +6,16 @@
 
 #include "grabcut3d/algorithm/box_prompt.h"
 #include "grabcut3d/algorithm/parameters.h"
-#include "measure.h"
+#include "grabcut3d/algorithm/stage_timer.h"
 
 class vtkPolyData;
 
 namespace grabcut3d::bench {
 
 struct BaselineResult {
-  Stages timings;  ///< ingestion, frustum, adjacency, weights, data_term, graph_build, max_flow,
-                   ///< component_filter, output (the loop's stages summed over iterations)
+  /// ingestion, frustum, adjacency, weights, data_term, graph_build, max_flow,
+  /// component_filter, output (the loop's stages summed over iterations)
+  StageTimings timings;
   int iterations = 0;
   bool converged = false;
   std::int64_t initial_foreground = 0;

@@ -15,7 +15,7 @@
 
 namespace grabcut3d::bench {
 
-void Buffer::putStages(const Stages& stages) {
+void Buffer::putStages(const StageTimings& stages) {
   put<std::uint64_t>(stages.size());
   for (const auto& [name, seconds] : stages) {
     putString(name);
@@ -31,8 +31,8 @@ std::string Buffer::getString() {
   return text;
 }
 
-Stages Buffer::getStages() {
-  Stages stages(get<std::uint64_t>());
+StageTimings Buffer::getStages() {
+  StageTimings stages(get<std::uint64_t>());
   for (auto& [name, seconds] : stages) {
     name = getString();
     seconds = get<double>();

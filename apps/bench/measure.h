@@ -8,12 +8,10 @@
 #include <utility>
 #include <vector>
 
+#include "grabcut3d/algorithm/stage_timer.h"
 #include "grabcut3d/algorithm/stopwatch.h"
 
 namespace grabcut3d::bench {
-
-/// Seconds per stage, in the order the stages ran (the form of SegmentationResult::timings).
-using Stages = std::vector<std::pair<std::string, double>>;
 
 /// A flat byte buffer to pass a child's results back through a pipe.
 class Buffer {
@@ -32,7 +30,7 @@ class Buffer {
     put<std::uint64_t>(values.size());
     data_.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
   }
-  void putStages(const Stages& stages);
+  void putStages(const StageTimings& stages);
 
   template <typename T>
   T get() {
@@ -52,7 +50,7 @@ class Buffer {
     read_ += count * sizeof(T);
     return values;
   }
-  Stages getStages();
+  StageTimings getStages();
 
   std::string& bytes() { return data_; }
 

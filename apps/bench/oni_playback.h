@@ -1,4 +1,4 @@
-// grabcut3d_bench --oni-playback: playOpenNI2 (OpenNI2's manual playback, each frame once)
+// grabcut3d_bench oni-playback: playOpenNI2 (OpenNI2's manual playback, each frame once)
 // against pcl::io::OpenNI2Grabber (real-time playback in a loop) on the same recording.
 #pragma once
 

@@ -1,4 +1,4 @@
-// grabcut3d_bench --ply-load: pcl::PLYReader against grabcut3d::readBinaryPly on binary PLY
+// grabcut3d_bench ply-load: pcl::PLYReader against grabcut3d::readBinaryPly on binary PLY
 // files of generated scenes (issue 5: loading should be limited by the disk, not the parser).
 #pragma once
 

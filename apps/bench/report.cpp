@@ -35,21 +35,21 @@ const std::vector<std::string> kStageOrder = {
     "ingestion", "frustum",  "region",           "adjacency", "weights", "graph_build",
     "data_term", "max_flow", "component_filter", "labels",    "output"};
 
-double stage(const Stages& stages, const std::string& name) {
+double stage(const StageTimings& stages, const std::string& name) {
   double seconds = 0.0;
   for (const auto& [stage_name, value] : stages)
     if (stage_name == name) seconds += value;
   return seconds;
 }
 
-Summary stageSummary(const std::vector<Stages>& runs, const std::string& name) {
+Summary stageSummary(const std::vector<StageTimings>& runs, const std::string& name) {
   std::vector<double> values;
-  for (const Stages& run : runs) values.push_back(stage(run, name));
+  for (const StageTimings& run : runs) values.push_back(stage(run, name));
   return summarise(values);
 }
 
-bool hasStage(const std::vector<Stages>& runs, const std::string& name) {
-  for (const Stages& run : runs)
+bool hasStage(const std::vector<StageTimings>& runs, const std::string& name) {
+  for (const StageTimings& run : runs)
     for (const auto& entry : run)
       if (entry.first == name) return true;
   return false;
@@ -125,7 +125,7 @@ std::vector<std::string> stageNames(const std::vector<CaseRecord>& records) {
   std::vector<std::string> seen;
   for (const CaseRecord& r : records) {
     for (const auto* runs : {&r.ours_stages, &r.baseline_stages})
-      for (const Stages& run : *runs)
+      for (const StageTimings& run : *runs)
         for (const auto& entry : run)
           if (std::find(seen.begin(), seen.end(), entry.first) == seen.end())
             seen.push_back(entry.first);

@@ -19,10 +19,10 @@ struct CaseRecord {
   std::string box;  ///< "tight" or "loose"
   std::int64_t in_box = 0;
   std::int64_t object_ours = 0, object_baseline = 0;
-  std::vector<Stages> ours_stages, baseline_stages;  ///< per repetition
-  std::vector<double> ours_total, baseline_total;    ///< wall seconds per repetition
-  std::vector<double> ours_cpu, baseline_cpu;        ///< CPU seconds per repetition
-  std::vector<double> ours_faults, baseline_faults;  ///< minor page faults per repetition
+  std::vector<StageTimings> ours_stages, baseline_stages;  ///< per repetition
+  std::vector<double> ours_total, baseline_total;          ///< wall seconds per repetition
+  std::vector<double> ours_cpu, baseline_cpu;              ///< CPU seconds per repetition
+  std::vector<double> ours_faults, baseline_faults;        ///< minor page faults per repetition
   int iterations = 0, baseline_iterations = 0;
   bool converged = false, baseline_converged = false;
   std::int64_t ours_peak = 0, baseline_peak = 0;  ///< working bytes, max over repetitions

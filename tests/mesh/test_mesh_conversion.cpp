@@ -61,5 +61,34 @@ TEST(MeshGraph, PclMeshRoundTripKeepsTheGraph) {
   const MeshArrays via_vtk = meshArraysFromPolyData(polyDataFromPolygonMesh(mesh));
   EXPECT_EQ(via_vtk.face_vertices, arrays.face_vertices);
 }
+
+TEST(MeshConversion, PolyDataFromArraysRoundTrip) {
+  // Triangles and a quad, and a vertex no face uses: points and polygons come back as given.
+  MeshArrays arrays = testing::tetrahedron();
+  arrays.points.emplace_back(2.0f, 0.5f, -1.25f);
+  arrays.points.emplace_back(3.0f, 1.5f, 0.75f);
+  arrays.points.emplace_back(0.125f, -2.0f, 4.0f);
+  const std::int32_t n = arrays.numPoints();
+  arrays.addFace({n - 3, n - 2, n - 1, 0});
+  arrays.points.emplace_back(-7.5f, 9.0f, 0.0f);  // no face uses it
+  const vtkSmartPointer<vtkPolyData> polydata = polyDataFromArrays(arrays);
+  EXPECT_EQ(polydata->GetNumberOfPoints(), arrays.numPoints());
+  EXPECT_EQ(polydata->GetNumberOfPolys(), arrays.numFaces());
+  const MeshArrays back = meshArraysFromPolyData(polydata);
+  EXPECT_EQ(back.face_offsets, arrays.face_offsets);
+  EXPECT_EQ(back.face_vertices, arrays.face_vertices);
+  ASSERT_EQ(back.points.size(), arrays.points.size());
+  for (std::size_t i = 0; i < arrays.points.size(); ++i)
+    EXPECT_EQ(back.points[i], arrays.points[i]) << "point " << i;
+}
+
+TEST(MeshConversion, PolyDataFromArraysOfNothing) {
+  const vtkSmartPointer<vtkPolyData> polydata = polyDataFromArrays(MeshArrays());
+  EXPECT_EQ(polydata->GetNumberOfPoints(), 0);
+  EXPECT_EQ(polydata->GetNumberOfPolys(), 0);
+  const MeshArrays back = meshArraysFromPolyData(polydata);
+  EXPECT_EQ(back.numFaces(), 0);
+  EXPECT_EQ(back.numPoints(), 0);
+}
 }  // namespace
 }  // namespace grabcut3d

@@ -272,7 +272,7 @@ pcl::PolygonMesh loadMesh(const std::string& path) {
     const PlyFormat format = readPlyFormat(path);
     requireMemory(path + ": reading it", format.memory_bytes);
     // Binary x, y, z files (ours, and most scans without colour) through the direct reader:
-    // the same mesh, 1.4x faster at 1M faces (grabcut3d_bench --ply-load); anything with
+    // the same mesh, 1.4x faster at 1M faces (grabcut3d_bench ply-load); anything with
     // more vertex properties (colours, normals) keeps PCL's reader, which carries them over.
     if (format.binary && format.xyz_only) {
       mesh = readBinaryPly(path);

@@ -6,6 +6,10 @@
 
 #include <pcl/PCLPointField.h>
 #include <pcl/io/vtk_lib_io.h>
+#include <vtkCellArray.h>
+#include <vtkIdTypeArray.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 
 #include "grabcut3d/algorithm/error.h"
@@ -54,6 +58,27 @@ pcl::PolygonMesh polygonMeshFromArrays(const MeshArrays& arrays) {
 vtkSmartPointer<vtkPolyData> polyDataFromPolygonMesh(const pcl::PolygonMesh& mesh) {
   vtkSmartPointer<vtkPolyData> polydata;
   pcl::io::mesh2vtk(mesh, polydata);
+  return polydata;
+}
+
+vtkSmartPointer<vtkPolyData> polyDataFromArrays(const MeshArrays& arrays) {
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToFloat();
+  points->SetNumberOfPoints(arrays.numPoints());
+  for (std::int32_t v = 0; v < arrays.numPoints(); ++v)
+    points->SetPoint(v, arrays.points[v].x(), arrays.points[v].y(), arrays.points[v].z());
+  vtkNew<vtkIdTypeArray> offsets, connectivity;
+  offsets->SetNumberOfValues(static_cast<vtkIdType>(arrays.face_offsets.size()));
+  for (std::size_t k = 0; k < arrays.face_offsets.size(); ++k)
+    offsets->SetValue(static_cast<vtkIdType>(k), arrays.face_offsets[k]);
+  connectivity->SetNumberOfValues(static_cast<vtkIdType>(arrays.face_vertices.size()));
+  for (std::size_t k = 0; k < arrays.face_vertices.size(); ++k)
+    connectivity->SetValue(static_cast<vtkIdType>(k), arrays.face_vertices[k]);
+  vtkNew<vtkCellArray> polys;
+  polys->SetData(offsets, connectivity);
+  auto polydata = vtkSmartPointer<vtkPolyData>::New();
+  polydata->SetPoints(points);
+  polydata->SetPolys(polys);
   return polydata;
 }
 

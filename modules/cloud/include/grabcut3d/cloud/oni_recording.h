@@ -40,7 +40,7 @@ void writeOniRecording(const std::string& path, const std::vector<DepthColourFra
 ///   colour frame nearest in time (black points where the recording has no colour at the
 ///   depth's size). The points of millimetre depth are those pcl::io::OpenNI2Grabber computes,
 ///   bit for bit (the grabber reads 100 um depth as millimetres too; here it is scaled), about
-///   10x sooner on a 30-frame recording (grabcut3d_bench --oni-playback). OpenNI2 shares one
+///   10x sooner on a 30-frame recording (grabcut3d_bench oni-playback). OpenNI2 shares one
 ///   player per file within a process: not while something else (a grabber, another call) has
 ///   the same recording open, or the frames start where that one's player is.
 /// - A live device is played through pcl::io::OpenNI2Grabber: the frames as they come, those

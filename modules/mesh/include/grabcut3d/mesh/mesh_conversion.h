@@ -26,6 +26,10 @@ pcl::PolygonMesh polygonMeshFromArrays(const MeshArrays& arrays);
 /// VTK polydata of a PCL mesh (PCL's own conversion, colours included).
 vtkSmartPointer<vtkPolyData> polyDataFromPolygonMesh(const pcl::PolygonMesh& mesh);
 
+/// VTK polydata with the given points (float) and polygons (the Polys cell array), in order:
+/// meshArraysFromPolyData gives the arrays back.
+vtkSmartPointer<vtkPolyData> polyDataFromArrays(const MeshArrays& arrays);
+
 /// The faces with keep[f] != 0 and only the vertices they use, every vertex field (colours,
 /// normals) carried over. `keep` has one entry per polygon.
 pcl::PolygonMesh extractFaces(const pcl::PolygonMesh& mesh, const std::vector<std::uint8_t>& keep);
