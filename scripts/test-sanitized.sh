@@ -15,7 +15,7 @@ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DGRABCUT3D_SANITIZE=ON 
   > "$build/configure.log" 2>&1 || { cat "$build/configure.log" >&2; exit 1; }
 # The programs the unit and apps tests run (the viewer's are not needed).
 cmake --build "$build" -j "${GRABCUT3D_JOBS:-2}" --target \
-  test_algorithm test_mesh test_io test_synthetic test_evaluation test_cloud \
+  test_algorithm test_mesh test_io test_synthetic test_evaluation test_cloud test_parameter_options \
   grabcut3d grabcut3d_eval fuzz_prompt fuzz_segment fuzz_ply
 export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:halt_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
