@@ -17,14 +17,14 @@ constexpr double kSeedRatio = 0.5;
 
 std::vector<std::uint8_t> surfaceCrossingTheBox(const SurfaceGraph& graph,
                                                 const EdgeWeights& weights,
-                                                const std::vector<std::uint8_t>& initial_foreground,
-                                                const std::vector<std::uint8_t>& labels,
-                                                double max_distance, double min_seed_ratio) {
+                                                const NodeMask& box_foreground,
+                                                const NodeMask& labels, double max_distance,
+                                                double min_seed_ratio) {
   const std::int32_t n = graph.numNodes();
-  if (labels.size() != static_cast<std::size_t>(n) || initial_foreground.size() != labels.size() ||
+  if (labels.size() != static_cast<std::size_t>(n) || box_foreground.size() != labels.size() ||
       weights.distance.size() != graph.neighbors.size()) {
     throw Error("box edge prior: " + std::to_string(labels.size()) + " labels, " +
-                std::to_string(initial_foreground.size()) + " foreground flags and " +
+                std::to_string(box_foreground.size()) + " foreground flags and " +
                 std::to_string(weights.distance.size()) + " link distances for " +
                 std::to_string(n) + " nodes and " + std::to_string(graph.neighbors.size()) +
                 " links");
@@ -37,11 +37,11 @@ std::vector<std::uint8_t> surfaceCrossingTheBox(const SurfaceGraph& graph,
   auto smooth = [&](std::int64_t k) { return weights.distance[k] <= max_distance; };
   std::vector<std::uint8_t> band(n, 0);
   std::vector<std::int32_t> queue;
-  auto outside = [&](std::int32_t j) { return !initial_foreground[j] || band[j]; };
+  auto outside = [&](std::int32_t j) { return !box_foreground[j] || band[j]; };
   for (std::int32_t i = 0; i < n; ++i) {
-    if (!initial_foreground[i] || labels[i]) continue;
+    if (!box_foreground[i] || labels[i]) continue;
     for (std::int64_t k = graph.offsets[i]; k < graph.offsets[i + 1]; ++k) {
-      if (!initial_foreground[graph.neighbors[k]] && smooth(k)) {
+      if (!box_foreground[graph.neighbors[k]] && smooth(k)) {
         band[i] = 1;
         queue.push_back(i);
         break;
@@ -52,8 +52,7 @@ std::vector<std::uint8_t> surfaceCrossingTheBox(const SurfaceGraph& graph,
     const std::int32_t i = queue[head];
     for (std::int64_t k = graph.offsets[i]; k < graph.offsets[i + 1]; ++k) {
       const std::int32_t j = graph.neighbors[k];
-      if (initial_foreground[j] && !labels[j] && !band[j] && smooth(k))
-        band[j] = 1, queue.push_back(j);
+      if (box_foreground[j] && !labels[j] && !band[j] && smooth(k)) band[j] = 1, queue.push_back(j);
     }
   }
   // The object regions entered from there, each with its entries: the object nodes with a
@@ -114,15 +113,14 @@ double boxSpan(const std::vector<Eigen::Vector3d>& points, const std::vector<std
 }
 
 std::vector<std::uint8_t> dropSurfaceCrossingTheBox(
-    const SurfaceGraph& graph, const EdgeWeights& weights,
-    const std::vector<std::uint8_t>& initial_foreground, const std::vector<std::uint8_t>& labels,
-    const std::vector<BoxPrompt>& boxes, double max_distance, double min_span,
-    const std::vector<std::int32_t>& always_keep) {
+    const SurfaceGraph& graph, const EdgeWeights& weights, const NodeMask& box_foreground,
+    const NodeMask& labels, const std::vector<BoxPrompt>& boxes, double max_distance,
+    double min_span, const std::vector<std::int32_t>& always_keep) {
   for (std::int32_t i : always_keep)
     if (i < 0 || i >= graph.numNodes())
       throw Error("box edge prior: node " + std::to_string(i) + " to keep");
   const std::vector<std::uint8_t> crossing =
-      surfaceCrossingTheBox(graph, weights, initial_foreground, labels, max_distance, kSeedRatio);
+      surfaceCrossingTheBox(graph, weights, box_foreground, labels, max_distance, kSeedRatio);
   if (std::none_of(crossing.begin(), crossing.end(), [](std::uint8_t c) { return c != 0; }))
     return labels;
   for (std::int32_t i : always_keep)

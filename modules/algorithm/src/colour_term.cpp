@@ -9,9 +9,8 @@
 
 namespace grabcut3d {
 
-ColourTerm computeColourTerm(const SurfaceGraph& graph, const std::vector<std::uint8_t>& foreground,
-                             const std::vector<std::uint8_t>& rest_samples,
-                             const Parameters& parameters) {
+ColourTerm computeColourTerm(const SurfaceGraph& graph, const NodeMask& foreground,
+                             const NodeMask& rest_samples, const Parameters& parameters) {
   const std::size_t n = static_cast<std::size_t>(graph.numNodes());
   ColourTerm term;
   if (parameters.colour.weight <= 0.0 || graph.colours.empty()) return term;
@@ -50,10 +49,10 @@ ColourTerm computeColourTerm(const SurfaceGraph& graph, const std::vector<std::u
 }
 
 std::vector<std::uint8_t> colourSampleRegion(const SurfaceGraph& graph,
-                                             const std::vector<std::uint8_t>& initial_foreground) {
-  std::vector<std::uint8_t> region = initial_foreground;
+                                             const NodeMask& box_foreground) {
+  std::vector<std::uint8_t> region = box_foreground;
   for (std::int32_t i = 0; i < graph.numNodes(); ++i) {
-    if (!initial_foreground[i]) continue;
+    if (!box_foreground[i]) continue;
     for (std::int64_t k = graph.offsets[i]; k < graph.offsets[i + 1]; ++k)
       region[graph.neighbors[k]] = 1;
   }

@@ -53,8 +53,7 @@ class NearbyNodes {
 
 }  // namespace
 
-std::vector<std::uint8_t> keepLargestComponent(const SurfaceGraph& graph,
-                                               const std::vector<std::uint8_t>& labels,
+std::vector<std::uint8_t> keepLargestComponent(const SurfaceGraph& graph, const NodeMask& labels,
                                                const std::vector<double>& weight,
                                                double hole_bridge,
                                                const std::vector<std::int32_t>& always_keep) {

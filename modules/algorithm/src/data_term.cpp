@@ -11,8 +11,7 @@
 namespace grabcut3d {
 
 DataTerm computeDataTerm(const SurfaceGraph& graph, const EdgeWeights& weights,
-                         const std::vector<std::uint8_t>& foreground,
-                         const Parameters& parameters) {
+                         const NodeMask& foreground, const Parameters& parameters) {
   const std::int32_t n = graph.numNodes();
   if (foreground.size() != static_cast<std::size_t>(n) ||
       weights.distance.size() != graph.neighbors.size()) {

@@ -32,10 +32,10 @@ namespace {
 // frame: about half and 40%). A clean mesh has the terraces but few steps (its creases are a
 // small share of its links); a coarse model (the PSB's) or a mesh with noise on every vertex
 // has steps but no terraces: filtering rounds their creases off, and they are left alone.
-bool isTerraced(const SurfaceGraph& graph, const std::vector<std::uint8_t>& region, double sigma) {
+bool isTerraced(const SurfaceGraph& graph, const NodeMask& box_foreground, double sigma) {
   std::int64_t links = 0, steps = 0, flat = 0;
   for (std::int32_t i = 0; i < graph.numNodes(); ++i) {
-    if (!region.empty() && !region[i]) continue;
+    if (!box_foreground.empty() && !box_foreground[i]) continue;
     const Eigen::Vector3d& own = graph.normals[i];
     for (std::int64_t k = graph.offsets[i]; k < graph.offsets[i + 1]; ++k) {
       const Eigen::Vector3d& other = graph.normals[graph.neighbors[k]];
@@ -52,10 +52,10 @@ bool isTerraced(const SurfaceGraph& graph, const std::vector<std::uint8_t>& regi
 }  // namespace
 
 EdgeWeights computeEdgeWeights(const SurfaceGraph& graph, const Parameters& parameters,
-                               const std::vector<std::uint8_t>& region) {
+                               const NodeMask& box_foreground) {
   const std::int32_t n = graph.numNodes();
-  if (!region.empty() && region.size() != static_cast<std::size_t>(n)) {
-    throw Error("edge weights: the region mask has " + std::to_string(region.size()) +
+  if (!box_foreground.empty() && box_foreground.size() != static_cast<std::size_t>(n)) {
+    throw Error("edge weights: the box foreground has " + std::to_string(box_foreground.size()) +
                 " entries for " + std::to_string(n) + " nodes");
   }
   EdgeWeights weights;
@@ -65,18 +65,18 @@ EdgeWeights computeEdgeWeights(const SurfaceGraph& graph, const Parameters& para
   double geodesic_sum = 0.0, angular_sum = 0.0;
   // Filtered normals where asked for: a depth camera's noise would otherwise make every link
   // look like a small crease and hide the shallow real ones (normal_filter.h).
-  // The filter reaches about sqrt(passes) links; held to an eighth of the region's extent
-  // (about sqrt(|region|) links), so that a coarse input, whose objects span a few links, is
-  // not flattened: passes <= |region| / 64.
-  const std::int64_t region_nodes =
-      region.empty()
-          ? n
-          : std::count_if(region.begin(), region.end(), [](std::uint8_t r) { return r != 0; });
+  // The filter reaches about sqrt(passes) links; held to an eighth of F's extent
+  // (about sqrt(|F|) links), so that a coarse input, whose objects span a few links, is
+  // not flattened: passes <= |F| / 64.
+  const std::int64_t foreground_nodes =
+      box_foreground.empty() ? n
+                             : std::count_if(box_foreground.begin(), box_foreground.end(),
+                                             [](std::uint8_t r) { return r != 0; });
   const int passes = static_cast<int>(
-      std::min<std::int64_t>(parameters.normal_filter.iterations, region_nodes / 64));
+      std::min<std::int64_t>(parameters.normal_filter.iterations, foreground_nodes / 64));
   std::vector<Eigen::Vector3d> filtered;
-  if (passes > 0 && isTerraced(graph, region, parameters.normal_filter.sigma))
-    filtered = filteredNormals(graph, passes, parameters.normal_filter.sigma, region);
+  if (passes > 0 && isTerraced(graph, box_foreground, parameters.normal_filter.sigma))
+    filtered = filteredNormals(graph, passes, parameters.normal_filter.sigma, box_foreground);
   weights.normals_filtered = !filtered.empty();
   const std::vector<Eigen::Vector3d>& normals = filtered.empty() ? graph.normals : filtered;
   for (std::int32_t i = 0; i < n; ++i) {
@@ -85,7 +85,7 @@ EdgeWeights computeEdgeWeights(const SurfaceGraph& graph, const Parameters& para
       angular[k] = angularDistance(normals[i], graph.positions[i], normals[j], graph.positions[j],
                                    parameters);
       // Each undirected link once: from its smaller end.
-      if (i < j && (region.empty() || region[i] || region[j])) {
+      if (i < j && (box_foreground.empty() || box_foreground[i] || box_foreground[j])) {
         geodesic_sum += graph.geodesic[k];
         angular_sum += angular[k];
         ++weights.normalising_links;

@@ -8,22 +8,21 @@
 namespace grabcut3d {
 
 std::vector<Eigen::Vector3d> filteredNormals(const SurfaceGraph& graph, int iterations,
-                                             double sigma,
-                                             const std::vector<std::uint8_t>& region) {
+                                             double sigma, const NodeMask& box_foreground) {
   if (iterations < 0 || !(sigma > 0.0) || !std::isfinite(sigma)) {
     throw Error("normal filter: " + std::to_string(iterations) + " iterations, sigma " +
                 std::to_string(sigma) + ": expected iterations >= 0 and a finite sigma > 0");
   }
   const std::int32_t n = graph.numNodes();
-  if (!region.empty() && region.size() != static_cast<std::size_t>(n))
-    throw Error("normal filter: " + std::to_string(region.size()) + " region flags for " +
-                std::to_string(n) + " nodes");
-  // The region and its one ring: the ends of every link that touches the region.
+  if (!box_foreground.empty() && box_foreground.size() != static_cast<std::size_t>(n))
+    throw Error("normal filter: " + std::to_string(box_foreground.size()) +
+                " box foreground flags for " + std::to_string(n) + " nodes");
+  // F and its one ring: the ends of every link that touches F.
   // Only these take part, as if the graph held nothing else: a box region's graph (F and its
   // ring, box_region.h) then filters exactly as the whole mesh's does.
-  std::vector<std::uint8_t> taken(n, region.empty() ? 1 : 0);
-  for (std::int32_t i = 0; !region.empty() && i < n; ++i) {
-    if (!region[i]) continue;
+  std::vector<std::uint8_t> taken(n, box_foreground.empty() ? 1 : 0);
+  for (std::int32_t i = 0; !box_foreground.empty() && i < n; ++i) {
+    if (!box_foreground[i]) continue;
     taken[i] = 1;
     for (std::int64_t k = graph.offsets[i]; k < graph.offsets[i + 1]; ++k)
       taken[graph.neighbors[k]] = 1;

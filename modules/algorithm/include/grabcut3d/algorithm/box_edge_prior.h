@@ -20,22 +20,22 @@ namespace grabcut3d {
 /// version. Not in Meyer and Do's paper; Parameters::BoxEdge::max_distance = 0 turns it off.
 
 /// The object nodes that continue a surface the box cuts. A flood starts at the nodes outside
-/// `initial_foreground` (the hard background beyond the frustum) and runs through the
+/// `box_foreground` (the hard background beyond the frustum) and runs through the
 /// background-labelled nodes of the box (`labels` 0: the band the cut leaves along the
 /// frustum's sides) over links of distance D <= `max_distance`; the object nodes (`labels` 1)
 /// it reaches over such a link are the entries, and the object regions they open (connected
 /// over such links) are the candidates. `weights.distance` holds D per link (edge_weights.h);
 /// D above `max_distance` is a crease the flood does not cross. `labels` and
-/// `initial_foreground` have one entry per node; so has the result (1 = reached).
+/// `box_foreground` have one entry per node; so has the result (1 = reached).
 /// Each connected region of the flood counts only when its seeds number at least
 /// `min_seed_ratio` times the square root of its nodes: a surface the box edge cuts meets the
 /// frustum along a line, while the target's own surface can touch it through a few stray links
 /// (a noisy silhouette) and would be flooded whole.
 std::vector<std::uint8_t> surfaceCrossingTheBox(const SurfaceGraph& graph,
                                                 const EdgeWeights& weights,
-                                                const std::vector<std::uint8_t>& initial_foreground,
-                                                const std::vector<std::uint8_t>& labels,
-                                                double max_distance, double min_seed_ratio);
+                                                const NodeMask& box_foreground,
+                                                const NodeMask& labels, double max_distance,
+                                                double min_seed_ratio);
 
 /// How much of the boxes the flagged points span: the smallest, over the boxes and the two image
 /// axes, of the extent of the points' projections (those in front of the camera, clamped to
@@ -51,10 +51,9 @@ double boxSpan(const std::vector<Eigen::Vector3d>& points, const std::vector<std
 /// removal that would take a node of `always_keep` (the faces of object clicks: the user said
 /// that surface is the object).
 std::vector<std::uint8_t> dropSurfaceCrossingTheBox(
-    const SurfaceGraph& graph, const EdgeWeights& weights,
-    const std::vector<std::uint8_t>& initial_foreground, const std::vector<std::uint8_t>& labels,
-    const std::vector<BoxPrompt>& boxes, double max_distance, double min_span,
-    const std::vector<std::int32_t>& always_keep = {});
+    const SurfaceGraph& graph, const EdgeWeights& weights, const NodeMask& box_foreground,
+    const NodeMask& labels, const std::vector<BoxPrompt>& boxes, double max_distance,
+    double min_span, const std::vector<std::int32_t>& always_keep = {});
 
 /// The prior as a stage of the refinement: built once per segmentation, applied after each cut.
 /// Inactive (apply returns the labels) without boxes or with BoxEdge::max_distance 0.

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "grabcut3d/algorithm/node_mask.h"
 #include "grabcut3d/algorithm/parameters.h"
 #include "grabcut3d/algorithm/surface_graph.h"
 
@@ -43,13 +44,12 @@ struct ColourTerm {
 /// The term for the current foreground F (one flag per node). Inactive (empty) when
 /// colour_weight is 0, the graph has no colours, or F or the rest has no sample. Throws
 /// grabcut3d::Error when the masks or the colours do not match the graph.
-ColourTerm computeColourTerm(const SurfaceGraph& graph, const std::vector<std::uint8_t>& foreground,
-                             const std::vector<std::uint8_t>& rest_samples,
-                             const Parameters& parameters);
+ColourTerm computeColourTerm(const SurfaceGraph& graph, const NodeMask& foreground,
+                             const NodeMask& rest_samples, const Parameters& parameters);
 
-/// The nodes whose colours may stand for the rest: `initial_foreground` and every node that
+/// The nodes whose colours may stand for the rest: `box_foreground` and every node that
 /// shares a link with it (one flag per node).
 std::vector<std::uint8_t> colourSampleRegion(const SurfaceGraph& graph,
-                                             const std::vector<std::uint8_t>& initial_foreground);
+                                             const NodeMask& box_foreground);
 
 }  // namespace grabcut3d

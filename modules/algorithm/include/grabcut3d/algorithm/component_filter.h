@@ -37,8 +37,7 @@ namespace grabcut3d {
 /// inside the box's evidence, not merely the biggest (on Kinect scenes a patch of table cut
 /// loose by noise can outgrow the object). This is not in Meyer and Do's paper;
 /// Parameters::ComponentFilter::enabled turns it off.
-std::vector<std::uint8_t> keepLargestComponent(const SurfaceGraph& graph,
-                                               const std::vector<std::uint8_t>& labels,
+std::vector<std::uint8_t> keepLargestComponent(const SurfaceGraph& graph, const NodeMask& labels,
                                                const std::vector<double>& weight = {},
                                                double hole_bridge = 0.0,
                                                const std::vector<std::int32_t>& always_keep = {});

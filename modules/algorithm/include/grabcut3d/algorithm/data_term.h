@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "grabcut3d/algorithm/edge_weights.h"
+#include "grabcut3d/algorithm/node_mask.h"
 #include "grabcut3d/algorithm/parameters.h"
 #include "grabcut3d/algorithm/surface_graph.h"
 
@@ -15,8 +16,8 @@ struct DataTerm {
   /// 0 on B, +infinity for faces of F that no path joins to B (a part of F with no B around).
   std::vector<double> path_distance;
   /// U(l = 0) = 1 - exp(-G / sigma_u) with G = g / <g>, for nodes of F (sigma_u times
-  /// Parameters::Energy::filtered_sigma_u_factor where EdgeWeights::normals_filtered); 0 on B (their cost
-  /// of the label 1 is the constant K, kept by the solver).
+  /// Parameters::Energy::filtered_sigma_u_factor where EdgeWeights::normals_filtered); 0 on B
+  /// (their cost of the label 1 is the constant K, kept by the solver).
   std::vector<double> background_cost;
   double mean_path_distance = 0.0;  ///< <g>, over the nodes of F with a finite g
   /// The shortest-path forest: per node, the neighbour in F that its shortest path to B goes
@@ -33,6 +34,6 @@ struct DataTerm {
 /// its shortest link into B; paths then run only through F. Ties break by node index, so the
 /// result is deterministic. `foreground` has one entry per node (1 = F).
 DataTerm computeDataTerm(const SurfaceGraph& graph, const EdgeWeights& weights,
-                         const std::vector<std::uint8_t>& foreground, const Parameters& parameters);
+                         const NodeMask& foreground, const Parameters& parameters);
 
 }  // namespace grabcut3d

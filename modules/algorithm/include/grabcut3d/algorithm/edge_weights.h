@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 
+#include "grabcut3d/algorithm/node_mask.h"
 #include "grabcut3d/algorithm/parameters.h"
 #include "grabcut3d/algorithm/surface_graph.h"
 
@@ -36,12 +37,12 @@ struct EdgeWeights {
 };
 
 /// Computes D and the smoothness weight of every link. The normalisers <d_delta> and
-/// <d_theta> are means over the undirected links with at least one end in `region` (the
+/// <d_theta> are means over the undirected links with at least one end in `box_foreground` (the
 /// initial foreground): they describe the surface the user pointed at, and they do not depend
 /// on how much scene lies outside the boxes. A mean of zero (e.g. a flat region: no angle)
-/// makes that term zero rather than undefined. `region` has one entry per node; an empty region
-/// falls back to every link.
+/// makes that term zero rather than undefined. `box_foreground` has one entry per node; an empty
+/// one falls back to every link.
 EdgeWeights computeEdgeWeights(const SurfaceGraph& graph, const Parameters& parameters,
-                               const std::vector<std::uint8_t>& region);
+                               const NodeMask& box_foreground);
 
 }  // namespace grabcut3d

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 
+#include "grabcut3d/algorithm/node_mask.h"
 #include "grabcut3d/algorithm/surface_graph.h"
 
 namespace grabcut3d {
@@ -20,11 +21,10 @@ namespace grabcut3d {
 /// off over a few links on either side (64 passes: a 60 degree fold turns over about 4 links
 /// each way) while keeping its place. Zero normals (degenerate faces) stay zero and do not
 /// count.
-/// Only the nodes of `region` (one flag per node; empty: all) and their neighbours are filtered,
-/// the others keep their normals: d_theta of the links that touch the region needs no more.
+/// Only the nodes of `box_foreground` (F, one flag per node; empty: all) and their neighbours
+/// are filtered, the others keep their normals: d_theta of the links that touch F needs no more.
 /// Returns one unit (or zero) normal per node; 0 iterations return graph.normals.
 std::vector<Eigen::Vector3d> filteredNormals(const SurfaceGraph& graph, int iterations,
-                                             double sigma,
-                                             const std::vector<std::uint8_t>& region = {});
+                                             double sigma, const NodeMask& box_foreground = {});
 
 }  // namespace grabcut3d
