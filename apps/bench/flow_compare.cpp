@@ -59,16 +59,6 @@ std::vector<std::uint8_t> sides(const FlowNetworkData& network, MaxFlow& flow) {
 
 }  // namespace
 
-double cutCapacity(const FlowNetworkData& network, const std::vector<std::uint8_t>& source_side) {
-  double cut = 0.0;
-  for (int v = 0; v < network.nodes; ++v)
-    cut += source_side[v] ? network.sink[v] : network.source[v];
-  for (std::size_t e = 0; e < network.tail.size(); ++e) {
-    if (source_side[network.tail[e]] != source_side[network.head[e]]) cut += network.capacity[e];
-  }
-  return cut;
-}
-
 FlowComparison compareMaxFlow(const FlowNetworkData& network, int repeat, int slow_repeat) {
   FlowComparison comparison;
   comparison.nodes = network.nodes;

@@ -40,11 +40,6 @@ struct FlowComparison {
   double max_relative_cut_difference = 0.0;   ///< between their cuts' capacities
 };
 
-/// Capacity of the s-t cut that `source_side` (1 per node on the source side) gives: the source
-/// arcs into the sink side, the sink arcs of the source side, and the links between the sides,
-/// summed in one fixed order, so equal cuts give equal sums to the last bit.
-double cutCapacity(const FlowNetworkData& network, const std::vector<std::uint8_t>& source_side);
-
 /// Builds and solves the network `repeat` times with each solver (fewer for `slow_repeat` for
 /// Boost and PCL), timing the construction and the solve separately. Throws when the solvers'
 /// cuts are not all minimum: their capacities must agree to 1e-9 relative (different minimum

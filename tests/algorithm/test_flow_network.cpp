@@ -36,13 +36,17 @@ RandomCase randomCase(int trial, std::mt19937& random) {
   return c;
 }
 
-// The capacity of the cut `labels` gives, from the arrays.
-double cutCapacity(const FlowNetworkArrays& arrays, const NodeMask& source_side) {
-  double cut = 0.0;
-  for (int v = 0; v < arrays.nodes; ++v) cut += source_side[v] ? arrays.sink[v] : arrays.source[v];
-  for (std::size_t e = 0; e < arrays.tail.size(); ++e)
-    if (source_side[arrays.tail[e]] != source_side[arrays.head[e]]) cut += arrays.capacity[e];
-  return cut;
+// Two nodes and one edge, by hand: each side assignment pays its terminal arcs and, across the
+// sides, the edge.
+TEST(FlowNetwork, CutCapacityCountsTheArcsTheCutSevers) {
+  FlowNetworkArrays arrays;
+  arrays.nodes = 2;
+  arrays.tail = {0}, arrays.head = {1}, arrays.capacity = {5.0};
+  arrays.source = {1.0, 2.0}, arrays.sink = {3.0, 4.0};
+  EXPECT_EQ(cutCapacity(arrays, {1, 1}), 3.0 + 4.0);
+  EXPECT_EQ(cutCapacity(arrays, {0, 0}), 1.0 + 2.0);
+  EXPECT_EQ(cutCapacity(arrays, {1, 0}), 3.0 + 2.0 + 5.0);
+  EXPECT_EQ(cutCapacity(arrays, {0, 1}), 1.0 + 4.0 + 5.0);
 }
 
 TEST(FlowNetwork, ArraysHoldEveryLinkOfFAndTheDataTerm) {

@@ -119,6 +119,16 @@ NodeMask FlowNetwork::labels() const {
   return labels;
 }
 
+double cutCapacity(const FlowNetworkArrays& network, const std::vector<std::uint8_t>& source_side) {
+  double cut = 0.0;
+  for (int v = 0; v < network.nodes; ++v)
+    cut += source_side[v] ? network.sink[v] : network.source[v];
+  for (std::size_t e = 0; e < network.tail.size(); ++e) {
+    if (source_side[network.tail[e]] != source_side[network.head[e]]) cut += network.capacity[e];
+  }
+  return cut;
+}
+
 FlowNetworkArrays FlowNetwork::arrays(const DataTerm& data, const NodeMask& foreground) const {
   FlowNetworkArrays arrays;
   arrays.nodes = numFlowNodes();

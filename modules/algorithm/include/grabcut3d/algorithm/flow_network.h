@@ -26,6 +26,11 @@ struct FlowNetworkArrays {
   std::vector<int> warm_order, warm_downhill;
 };
 
+/// Capacity of the s-t cut that `source_side` (1 per flow node on the source side) gives: the
+/// source arcs into the sink side, the sink arcs of the source side, and the links between the
+/// sides, summed in one fixed order, so equal cuts give equal sums to the last bit.
+double cutCapacity(const FlowNetworkArrays& network, const std::vector<std::uint8_t>& source_side);
+
 /// The s-t network of the cut: source = object, sink = rest. With hard background (K = inf)
 /// only the foreground it is built for takes part; the links from it to B become sink capacity,
 /// since B is fixed to 0. Nodes that later leave F stay in the network, pinned to the sink.
