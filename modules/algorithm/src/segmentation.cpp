@@ -65,23 +65,22 @@ SegmentationResult GrabCutSolver::segment(const Prompt& prompt) const {
   StageTimer timer(result.timings);
   const NodeMask box_foreground = boxForeground(graph, prompt, timer);
   result.initial_foreground = countSet(box_foreground);
+  double link_length = 0.0;  // the surface's sampling distance: the unit of discs and bridges
   {
     auto timing = timer.stage("weights");
     result.weights = computeEdgeWeights(graph, p, box_foreground);
+    if (p.component_filter.enabled || !prompt.clicks.empty())
+      link_length = medianLinkLength(graph, box_foreground);
   }
   // The stages, built once: the click constraints, the box-edge prior, the component filter
   // and its visibility factors, the colour term's samples of the rest.
   ClickConstraints clicks;
-  double link_length = 0.0;
   if (!prompt.clicks.empty()) {
     auto timing = timer.stage("clicks");
-    link_length = medianLinkLength(graph, box_foreground);
     clicks = ClickConstraints(graph, result.weights, prompt.clicks, link_length, p.clicks);
   }
   NodeMask foreground = clicks.constrain(box_foreground);
   auto build_timing = timer.stage("graph_build");
-  if (p.component_filter.enabled && prompt.clicks.empty())
-    link_length = medianLinkLength(graph, box_foreground);
   FlowNetwork network(graph, result.weights, foreground, p.energy);
   const BoxEdgePrior box_edge_prior(graph, result.weights, clicks.withObjectDiscs(box_foreground),
                                     prompt.boxes, p.box_edge, clicks.objectNodes());
