@@ -10,7 +10,7 @@ cmake -S "$source_dir" -B "$build" -DCMAKE_BUILD_TYPE=Release -DGRABCUT3D_ALGORI
   { cat "$build/configure.log"; exit 1; }
 cmake --build "$build" -j "${GRABCUT3D_JOBS:-2}" --target test_algorithm algorithm_headers
 # No PCL or VTK include path reached a compile command of the module or its tests.
-if grep -rlE -- "-I[^ ]*(pcl|vtk)" "$build/modules" "$build/tests" --include=flags.make; then
+if grep -rlE -- "(-I|-isystem )[^ ]*(pcl|vtk)" "$build/modules" "$build/tests" --include=flags.make; then
   echo "a PCL or VTK include path in the flags above"; exit 1
 fi
 cd "$build"
