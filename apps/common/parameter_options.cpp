@@ -44,6 +44,11 @@ const std::vector<ParameterOption> kOptions = {
      "pieces this close (in median link lengths) count as one (0: off)"},
     {"hidden-weight", GRABCUT3D_FIELD(component_filter.hidden_part_weight),
      "weight of the faces the box cameras cannot see (1: like the others)"},
+    {"occlusion-margin", GRABCUT3D_FIELD(component_filter.occlusion_margin_links),
+     "parts whose gap in the box's view is covered by surface nearer by this (median link "
+     "lengths) are one object behind an occluder (0: off)"},
+    {"occlusion-continuity", GRABCUT3D_FIELD(component_filter.occlusion_continuity_links),
+     "and only when their depths where they disappear differ by at most this (median links)"},
     {"colour-weight", GRABCUT3D_FIELD(colour.weight),
      "weight of the colour term (0: off; needs vertex colours)"},
     {"colour-components", GRABCUT3D_FIELD(colour.components), "Gaussians per colour model"},

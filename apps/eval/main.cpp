@@ -97,6 +97,28 @@ std::vector<NamedMethod> protocolMethods(const std::string& suite, const Learned
   return methods;
 }
 
+// --variant "NAME: FLAGS": ours with these parameter flags (the library's values for the rest),
+// scored as variant_NAME: several settings compared in one run, each scene meshed once.
+NamedMethod parseVariant(const std::string& spec) {
+  const std::size_t colon = spec.find(':');
+  const std::string name = colon == std::string::npos ? "" : spec.substr(0, colon);
+  if (name.empty() || name.find_first_of(" ,\t") != std::string::npos)
+    throw Error("--variant '" + spec + "': expected NAME: FLAGS (a name without spaces or commas)");
+  Parameters parameters;
+  po::options_description flags;
+  apps::addParameterOptions(flags, parameters, apps::ParameterDefaults::kNone);
+  po::variables_map values;
+  try {
+    po::store(po::command_line_parser(po::split_unix(spec.substr(colon + 1))).options(flags).run(),
+              values);
+    po::notify(values);
+    validateParameters(parameters);
+  } catch (const std::exception& e) {
+    throw Error("--variant '" + name + "': " + e.what());
+  }
+  return {"variant_" + name, grabcut3dMethod(parameters)};
+}
+
 // The learn-part grids: ours (gamma, sigma_u, sigma_v) and the peers' parameters.
 std::vector<NamedMethod> sweepMethods() {
   std::vector<NamedMethod> methods;
@@ -239,6 +261,7 @@ void writeSweep(const std::string& folder,
 
 int main(int argc, char** argv) try {
   std::string suite, data, out, method_list, images, label_digest;
+  std::vector<std::string> variants;
   bool jitter = false, do_sweep = false, tune_peers = false, ablation = false;
   int clicks = 0;
   Parameters click_parameters;
@@ -267,6 +290,9 @@ int main(int argc, char** argv) try {
       "hash of the labels) to this file: scripts/compare_labels.sh compares two builds with it")(
       "images", po::value(&images),
       "osd: write each case's frame with the prediction marked to this folder (created)")(
+      "variant", po::value(&variants)->composing(),
+      "NAME: FLAGS, repeatable: also ours with these parameter flags, as variant_NAME (e.g. "
+      "--variant 'one: --max-iterations 1')")(
       "sweep", po::bool_switch(&do_sweep), "also ours' (gamma, sigma_u, sigma_v) grid, learn part")(
       "tune-peers", po::bool_switch(&tune_peers), "also the peers' parameter grids, learn part")(
       "clicks", po::value(&clicks)->implicit_value(5),
@@ -330,6 +356,7 @@ int main(int argc, char** argv) try {
   std::vector<NamedMethod> methods;
   for (auto& m : protocolMethods(suite, learned, ablation))
     if (selected(only, m.name)) methods.push_back(m);
+  for (const std::string& spec : variants) methods.push_back(parseVariant(spec));
   std::vector<NamedMethod> grid;
   if (do_sweep) grid = sweepMethods();
   if (tune_peers)
@@ -348,7 +375,8 @@ int main(int argc, char** argv) try {
         if ((ours_or_floor || m.name == "pcl_lccp") && m.name != "box_only" && !c.tight.empty())
           evaluator.run(c, m, "tight", c.tight);
         // The ablation's variants get the jitters too: the visibility weight is about them.
-        const bool ablation_variant = m.name.rfind("grabcut3d_without_", 0) == 0;
+        const bool ablation_variant =
+            m.name.rfind("grabcut3d_without_", 0) == 0 || m.name.rfind("variant_", 0) == 0;
         if (jitter &&
             (ours_or_floor || ablation_variant || m.name == "pcl_lccp" || m.name == "pcl_mincut"))
           for (std::size_t j = 0; j < jitters.size(); ++j)

@@ -21,6 +21,7 @@ grabcut3d_add_module(algorithm
     # refinement: the rules applied after each cut
     src/box_edge_prior.cpp
     src/component_filter.cpp
+    src/occlusion_join.cpp
     src/visibility.cpp
     # prompts: boxes, frusta, clicks
     src/box_prompt.cpp

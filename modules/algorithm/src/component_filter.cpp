@@ -56,7 +56,8 @@ class NearbyNodes {
 std::vector<std::uint8_t> keepLargestComponent(const SurfaceGraph& graph, const NodeMask& labels,
                                                const std::vector<double>& weight,
                                                double hole_bridge,
-                                               const std::vector<std::int32_t>& always_keep) {
+                                               const std::vector<std::int32_t>& always_keep,
+                                               const OcclusionJoin& occlusion) {
   const std::int32_t n = graph.numNodes();
   const std::vector<double>& node_weight = weight.empty() ? graph.areas : weight;
   if (labels.size() != static_cast<std::size_t>(n) || node_weight.size() != labels.size()) {
@@ -74,17 +75,33 @@ std::vector<std::uint8_t> keepLargestComponent(const SurfaceGraph& graph, const 
     if (part[i] >= 0) part_weight[part[i]] += node_weight[i];
   std::vector<std::uint8_t> kept(n, 0);
   if (parts == 0) return kept;
-  // Parts by decreasing weight; ties to the part holding the smallest node (lower id).
+  // Parts joined across an occluder are one object: they are weighed, kept and bridged as one.
+  const std::vector<std::int32_t> group = occlusion.groups(part, parts, part_weight);
+  std::vector<double> group_weight(parts, 0.0);
+  std::vector<std::vector<std::int32_t>> members(parts);
+  for (std::int32_t p = 0; p < parts; ++p) {
+    group_weight[group[p]] += part_weight[p];
+    members[group[p]].push_back(p);
+  }
+  // Parts by decreasing weight of their group, then their own; ties to the part holding the
+  // smallest node (lower id).
   std::vector<std::int32_t> order(parts);
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&part_weight](std::int32_t a, std::int32_t b) {
+  std::stable_sort(order.begin(), order.end(), [&](std::int32_t a, std::int32_t b) {
+    if (group_weight[group[a]] != group_weight[group[b]])
+      return group_weight[group[a]] > group_weight[group[b]];
     return part_weight[a] > part_weight[b];
   });
   std::vector<std::uint8_t> keep_part(parts, 0);
-  keep_part[order.front()] = 1;
+  std::vector<std::int32_t> newly_kept;
+  const auto keep = [&](std::int32_t p) {
+    for (std::int32_t q : members[group[p]])
+      if (!keep_part[q]) keep_part[q] = 1, newly_kept.push_back(q);
+  };
+  keep(order.front());
   for (std::int32_t i : always_keep) {
     if (i < 0 || i >= n) throw Error("component filter: node " + std::to_string(i) + " to keep");
-    if (part[i] >= 0) keep_part[part[i]] = 1;
+    if (part[i] >= 0) keep(part[i]);
   }
 
   if (hole_bridge > 0.0 && parts > 1) {
@@ -102,11 +119,14 @@ std::vector<std::uint8_t> keepLargestComponent(const SurfaceGraph& graph, const 
     // Each other piece offers its heaviest part, which is kept once it comes near a kept one.
     std::vector<std::int32_t> candidates;
     std::vector<std::uint8_t> piece_offered(pieces, 0);
-    for (std::int32_t p = 0; p < parts; ++p) {
-      if (!keep_part[p]) continue;
-      for (std::int32_t i : border_of[p]) nearby.add(i);
-      piece_offered[piece_of[p]] = 1;
-    }
+    const auto add_newly_kept = [&]() {
+      for (std::int32_t p : newly_kept) {
+        for (std::int32_t i : border_of[p]) nearby.add(i);
+        piece_offered[piece_of[p]] = 1;
+      }
+      newly_kept.clear();
+    };
+    add_newly_kept();
     for (std::int32_t p : order) {
       std::uint8_t& offered = piece_offered[piece_of[p]];
       if (!offered) candidates.push_back(p), offered = 1;
@@ -119,8 +139,8 @@ std::vector<std::uint8_t> keepLargestComponent(const SurfaceGraph& graph, const 
             std::any_of(border_of[p].begin(), border_of[p].end(),
                         [&](std::int32_t i) { return nearby.anyWithin(graph.positions[i]); });
         if (!close) continue;
-        keep_part[p] = 1, grew = true;
-        for (std::int32_t i : border_of[p]) nearby.add(i);
+        keep(p), grew = true;
+        add_newly_kept();
       }
     }
   }
@@ -131,12 +151,13 @@ std::vector<std::uint8_t> keepLargestComponent(const SurfaceGraph& graph, const 
 ComponentFilter::ComponentFilter(const SurfaceGraph& graph,
                                  const Parameters::ComponentFilter& parameters, double link_length,
                                  std::vector<double> visibility,
-                                 std::vector<std::int32_t> always_keep)
+                                 std::vector<std::int32_t> always_keep, OcclusionJoin occlusion)
     : graph_(graph),
       enabled_(parameters.enabled),
       hole_bridge_(parameters.hole_bridge_links * link_length),
       visibility_(std::move(visibility)),
-      always_keep_(std::move(always_keep)) {}
+      always_keep_(std::move(always_keep)),
+      occlusion_(std::move(occlusion)) {}
 
 NodeMask ComponentFilter::apply(const NodeMask& labels, const DataTerm& data,
                                 const ColourTerm& colour) const {
@@ -145,7 +166,7 @@ NodeMask ComponentFilter::apply(const NodeMask& labels, const DataTerm& data,
   for (std::int32_t i = 0; colour.active() && i < graph_.numNodes(); ++i)
     part_weight[i] += std::max(colour.excess(i), 0.0);
   for (std::size_t i = 0; i < visibility_.size(); ++i) part_weight[i] *= visibility_[i];
-  return keepLargestComponent(graph_, labels, part_weight, hole_bridge_, always_keep_);
+  return keepLargestComponent(graph_, labels, part_weight, hole_bridge_, always_keep_, occlusion_);
 }
 
 }  // namespace grabcut3d

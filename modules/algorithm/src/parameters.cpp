@@ -38,6 +38,14 @@ void validateParameters(const Parameters& p) {
       p.component_filter.hidden_part_weight >= 0.0 && p.component_filter.hidden_part_weight <= 1.0,
       "component_filter.hidden_part_weight", p.component_filter.hidden_part_weight,
       "a value in [0, 1]");
+  require(std::isfinite(p.component_filter.occlusion_margin_links) &&
+              p.component_filter.occlusion_margin_links >= 0.0,
+          "component_filter.occlusion_margin_links", p.component_filter.occlusion_margin_links,
+          "a finite value >= 0 (0 turns the occlusion join off)");
+  require(std::isfinite(p.component_filter.occlusion_continuity_links) &&
+              p.component_filter.occlusion_continuity_links >= 0.0,
+          "component_filter.occlusion_continuity_links",
+          p.component_filter.occlusion_continuity_links, "a finite value >= 0");
   require(std::isfinite(p.colour.weight) && p.colour.weight >= 0.0, "colour.weight",
           p.colour.weight, "a finite value >= 0 (0 turns the colour term off)");
   require(p.colour.components >= 1 && p.colour.components <= 16, "colour.components",

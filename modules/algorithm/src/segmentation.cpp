@@ -90,7 +90,13 @@ SegmentationResult GrabCutSolver::segment(const Prompt& prompt) const {
           ? visibilityFactors(graph.positions, box_foreground, prompt.boxes, 4.0 * link_length,
                               p.component_filter.hidden_part_weight)
           : std::vector<double>(),
-      clicks.objectNodes());
+      clicks.objectNodes(),
+      p.component_filter.enabled && p.component_filter.occlusion_margin_links > 0.0 &&
+              link_length > 0.0
+          ? OcclusionJoin(graph.positions, box_foreground, prompt.boxes,
+                          p.component_filter.occlusion_margin_links * link_length,
+                          p.component_filter.occlusion_continuity_links * link_length)
+          : OcclusionJoin());
   const bool use_colour = p.colour.weight > 0.0 && !graph.colours.empty();
   const NodeMask colour_samples =
       use_colour ? colourSampleRegion(graph, box_foreground) : NodeMask();

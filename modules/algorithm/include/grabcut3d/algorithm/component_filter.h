@@ -6,6 +6,7 @@
 #include "grabcut3d/algorithm/colour_term.h"
 #include "grabcut3d/algorithm/data_term.h"
 #include "grabcut3d/algorithm/node_mask.h"
+#include "grabcut3d/algorithm/occlusion_join.h"
 #include "grabcut3d/algorithm/parameters.h"
 #include "grabcut3d/algorithm/surface_graph.h"
 
@@ -25,6 +26,9 @@ namespace grabcut3d {
 /// separation is evidence, a hole is not; and where a box cuts a surface the faces at the cut
 /// keep their links (to the ring of the box region), so they are no border.
 ///
+/// `occlusion` (occlusion_join.h): parts it joins across an occluder in a box camera's view are
+/// one part here: weighed together when the heaviest is chosen, kept together, bridged together.
+///
 /// `always_keep` (node indices, e.g. the faces of object clicks): the parts holding any of them
 /// are kept too, besides the heaviest (and bridge to other pieces like it), so the filter never
 /// drops a node the user marked as object.
@@ -40,7 +44,8 @@ namespace grabcut3d {
 std::vector<std::uint8_t> keepLargestComponent(const SurfaceGraph& graph, const NodeMask& labels,
                                                const std::vector<double>& weight = {},
                                                double hole_bridge = 0.0,
-                                               const std::vector<std::int32_t>& always_keep = {});
+                                               const std::vector<std::int32_t>& always_keep = {},
+                                               const OcclusionJoin& occlusion = OcclusionJoin());
 
 /// The filter as a stage of the refinement: built once per segmentation, applied after each cut
 /// (after the box-edge prior). Parts are weighed by the data term's cost of calling them
@@ -49,10 +54,11 @@ std::vector<std::uint8_t> keepLargestComponent(const SurfaceGraph& graph, const 
 class ComponentFilter {
  public:
   /// `link_length`: medianLinkLength of F, the unit of hole_bridge_links; `visibility`: per-node
-  /// factors of the part weights (empty: all 1); `always_keep`: the object-clicked nodes.
+  /// factors of the part weights (empty: all 1); `always_keep`: the object-clicked nodes;
+  /// `occlusion`: the joins across occluders (inactive: none).
   ComponentFilter(const SurfaceGraph& graph, const Parameters::ComponentFilter& parameters,
                   double link_length, std::vector<double> visibility,
-                  std::vector<std::int32_t> always_keep);
+                  std::vector<std::int32_t> always_keep, OcclusionJoin occlusion = {});
   bool active() const { return enabled_; }
   NodeMask apply(const NodeMask& labels, const DataTerm& data, const ColourTerm& colour) const;
 
@@ -62,6 +68,7 @@ class ComponentFilter {
   double hole_bridge_;
   std::vector<double> visibility_;
   std::vector<std::int32_t> always_keep_;
+  OcclusionJoin occlusion_;
 };
 
 }  // namespace grabcut3d

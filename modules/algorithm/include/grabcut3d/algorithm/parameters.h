@@ -39,6 +39,11 @@ struct Parameters {
     bool enabled = true;               ///< false: the paper's method exactly
     double hole_bridge_links = 32.0;   ///< pieces this close (median links) count as one; 0: off
     double hidden_part_weight = 0.25;  ///< weight of faces the box cameras cannot see (1: alike)
+    /// Parts whose gap in a box's view is covered by surface nearer by this (median links) are
+    /// one object behind an occluder (occlusion_join.h); 0: off.
+    double occlusion_margin_links = 8.0;
+    /// and only when the depths where they disappear differ by at most this (median links).
+    double occlusion_continuity_links = 32.0;
   };
   /// The colour term (colour_term.h), where the graph has per-node colours.
   struct Colour {
