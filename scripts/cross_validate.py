@@ -35,11 +35,11 @@ def fold_of(scene, split):
         if n <= 32:
             return "occluded"
         return "cylindric"
-    if re.fullmatch(r"test\d+", scene) or split == "test":
-        return "test"
     m = re.fullmatch(r"(\d+)", scene)
     if m:  # a PSB model: its category, folded into 5 groups of categories
         return "psb-fold%d" % (((int(m.group(1)) - 1) // 20) % 5)
+    if re.fullmatch(r"test\d+", scene) or split == "test":
+        return "test"
     return scene
 
 

@@ -163,6 +163,7 @@ FrameResult processFrame(std::size_t index, const std::string& file, const Frame
                 {"object_faces", result.object_nodes},
                 {"object_points", object_indices.size()},
                 {"iterations", result.iterations},
+                {"fallback", result.fallback},
                 {"lost", object_indices.empty()},
                 {"seconds", seconds}};
   return out;

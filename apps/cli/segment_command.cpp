@@ -95,6 +95,8 @@ int runSegment(const std::vector<std::string>& arguments) {
                            {"object_faces", result.object_nodes},
                            {"iterations", result.iterations},
                            {"converged", result.converged},
+                           {"fallback", result.fallback},
+                           {"refused_iteration", result.refused_iteration},
                            {"colour_weight", parameters.colour.weight},
                            {"colour_active", result.colour_active},
                            {"energy", result.energy},
@@ -120,6 +122,7 @@ int runSegment(const std::vector<std::string>& arguments) {
             << (prompt.clicks.empty() ? "" : ", clicks: " + std::to_string(prompt.clicks.size()))
             << ", object: " << result.object_nodes << ", iterations: " << result.iterations
             << (result.converged ? "" : " (cap reached)") << "\n";
+  if (!result.fallback.empty()) std::cout << "fallback: " << result.fallback << "\n";
   if (parameters.colour.weight > 0.0 && !result.colour_active)
     std::cout << "note: the colour term stayed off: " << mesh_path
               << " has no vertex colours (rgb / rgba), or nothing lies around the box(es)\n";

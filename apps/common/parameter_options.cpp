@@ -49,6 +49,8 @@ const std::vector<ParameterOption> kOptions = {
      "lengths) are one object behind an occluder (0: off)"},
     {"occlusion-continuity", GRABCUT3D_FIELD(component_filter.occlusion_continuity_links),
      "and only when their depths where they disappear differ by at most this (median links)"},
+    {"filter-after-refinement", GRABCUT3D_FIELD(component_filter.after_refinement),
+     "keep one part once, on the refinement's final labels (false: after every cut)"},
     {"colour-weight", GRABCUT3D_FIELD(colour.weight),
      "weight of the colour term (0: off; needs vertex colours)"},
     {"colour-components", GRABCUT3D_FIELD(colour.components), "Gaussians per colour model"},
@@ -58,6 +60,11 @@ const std::vector<ParameterOption> kOptions = {
      "a click's disc crosses no link of D above this (inf: plain geodesic discs)"},
     {"click-background-reach", GRABCUT3D_FIELD(clicks.background_reach),
      "reach of a background click's evidence (0: constraints only)"},
+    {"collapse-ratio", GRABCUT3D_FIELD(guard.collapse_ratio),
+     "refuse an iteration whose object spans less than this times the previous one's box span "
+     "(0: off)"},
+    {"fallback-span", GRABCUT3D_FIELD(guard.fallback_span),
+     "final labels spanning less of the box fall back to the best candidate (0: off)"},
     {"max-iterations", GRABCUT3D_FIELD(max_iterations), "cap on the refinement's graph-cut solves"},
 };
 

@@ -232,7 +232,8 @@ class Viewer {
                                          : "")
          << " | in the box: " << result.initial_foreground << " | object: " << result.object_nodes
          << " faces | " << result.iterations
-         << (result.iterations == 1 ? " iteration | " : " iterations | ") << seconds(elapsed);
+         << (result.iterations == 1 ? " iteration | " : " iterations | ") << seconds(elapsed)
+         << (result.fallback.empty() ? "" : " | fallback: " + result.fallback);
     message_ = text.str();
     std::cout << message_ << "\n";
     return true;

@@ -22,6 +22,7 @@ grabcut3d_add_module(algorithm
     src/box_edge_prior.cpp
     src/component_filter.cpp
     src/occlusion_join.cpp
+    src/refinement_guard.cpp
     src/visibility.cpp
     # prompts: boxes, frusta, clicks
     src/box_prompt.cpp

@@ -17,6 +17,7 @@ grabcut3d_add_test(test_algorithm
     test_mesh_graph.cpp
     test_normal_filter.cpp
     test_occlusion_join.cpp
+    test_refinement_guard.cpp
     test_segmentation.cpp
     test_stage_timer.cpp
     test_visibility.cpp

@@ -65,6 +65,10 @@ void validateParameters(const Parameters& p) {
           "normal_filter.iterations", p.normal_filter.iterations, "an integer in [0, 100]");
   require(std::isfinite(p.normal_filter.sigma) && p.normal_filter.sigma > 0.0,
           "normal_filter.sigma", p.normal_filter.sigma, "a finite value > 0");
+  require(p.guard.collapse_ratio >= 0.0 && p.guard.collapse_ratio <= 1.0, "guard.collapse_ratio",
+          p.guard.collapse_ratio, "a value in [0, 1] (0 turns the collapse guard off)");
+  require(p.guard.fallback_span >= 0.0 && p.guard.fallback_span <= 1.0, "guard.fallback_span",
+          p.guard.fallback_span, "a value in [0, 1] (0 turns the fallback off)");
   require(p.max_iterations >= 1 && p.max_iterations <= 1000, "max_iterations", p.max_iterations,
           "an integer in [1, 1000]");
 }

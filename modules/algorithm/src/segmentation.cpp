@@ -8,6 +8,7 @@
 #include "grabcut3d/algorithm/error.h"
 #include "grabcut3d/algorithm/flow_network.h"
 #include "grabcut3d/algorithm/geodesic.h"
+#include "grabcut3d/algorithm/refinement_guard.h"
 #include "grabcut3d/algorithm/visibility.h"
 
 namespace grabcut3d {
@@ -103,13 +104,18 @@ SegmentationResult GrabCutSolver::segment(const Prompt& prompt) const {
   build_timing.stop();
 
   // The refinement: data term -> capacities -> solve -> prior -> filter -> constraints, until
-  // the labels stop changing or the cap.
+  // the labels stop changing, the cap, or an iteration that collapses the object.
+  const RefinementGuard guard(graph.positions, prompt.boxes, p.guard);
+  double span = guard.span(foreground);
+  NodeMask widest;  // the iteration's labels that span the box best: the fallback's candidate
+  double widest_span = -1.0;
+  DataTerm data;
+  ColourTerm colour;
   while (result.iterations < p.max_iterations) {
     auto data_timing = timer.stage("data_term");
-    DataTerm data = computeDataTerm(graph, result.weights, foreground, p);
+    data = computeDataTerm(graph, result.weights, foreground, p);
     clicks.addBackgroundEvidence(graph, result.weights, foreground, data);
-    const ColourTerm colour =
-        use_colour ? computeColourTerm(graph, foreground, colour_samples, p) : ColourTerm();
+    colour = use_colour ? computeColourTerm(graph, foreground, colour_samples, p) : ColourTerm();
     result.colour_active = result.colour_active || colour.active();
     network.setCapacities(data, colour, foreground, clicks.perNode());
     network.setWarmStart(data);
@@ -120,18 +126,50 @@ SegmentationResult GrabCutSolver::segment(const Prompt& prompt) const {
       network.solve();
       labels = network.labels();
     }
+    ++result.iterations;
+    bool last = result.iterations == p.max_iterations;
     {
       auto filter_timing = timer.stage("component_filter");
       labels = box_edge_prior.apply(std::move(labels));
-      labels = component_filter.apply(labels, data, colour);
+      // Filtered once at the end: the refinement's fixed point comes before the filter.
+      const bool fixed_point = p.component_filter.after_refinement && labels == foreground;
+      last = last || fixed_point;
+      if (!p.component_filter.after_refinement || last)
+        labels = component_filter.apply(labels, data, colour);
       clicks.apply(labels);
+      result.converged = fixed_point || labels == foreground;
     }
-    ++result.iterations;
+    const double labels_span = guard.span(labels);
+    if (result.iterations > 1 && guard.collapses(span, labels_span)) {
+      result.refused_iteration = result.iterations;
+      result.fallback = "collapse: iteration " + std::to_string(result.iterations) +
+                        " shrank the object's span of the box from " + std::to_string(span) +
+                        " to " + std::to_string(labels_span) + "; the labels before it are kept";
+      break;
+    }
     result.energy = segmentationEnergy(graph, result.weights, data, foreground, labels, p, colour);
     result.energy_per_iteration.push_back(result.energy);
-    result.converged = labels == foreground;
+    span = labels_span;
+    if (span > widest_span) widest = labels, widest_span = span;
     foreground = std::move(labels);
-    if (result.converged) break;
+    if (last || result.converged) break;
+  }
+  if (guard.leavesBoxUncovered(span)) {
+    // The box says the answer is wrong: the widest iteration, else the strongest part of F.
+    const std::string what = "empty: the object spans " + std::to_string(span) +
+                             " of the box (expected at least " +
+                             std::to_string(p.guard.fallback_span) + "); ";
+    if (!guard.leavesBoxUncovered(widest_span)) {
+      foreground = widest, span = widest_span;
+      result.fallback = what + "the widest iteration's labels are taken";
+    } else {
+      foreground = component_filter.active() ? component_filter.apply(box_foreground, data, colour)
+                                             : box_foreground;
+      clicks.apply(foreground);
+      result.fallback = what + "the box's region is taken";
+    }
+    result.energy =
+        segmentationEnergy(graph, result.weights, data, box_foreground, foreground, p, colour);
   }
   result.labels = std::move(foreground);
   result.object_nodes = countSet(result.labels);

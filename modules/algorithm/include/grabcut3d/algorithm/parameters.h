@@ -44,6 +44,8 @@ struct Parameters {
     double occlusion_margin_links = 8.0;
     /// and only when the depths where they disappear differ by at most this (median links).
     double occlusion_continuity_links = 32.0;
+    /// true: once, on the refinement's final labels; false: after every cut.
+    bool after_refinement = false;
   };
   /// The colour term (colour_term.h), where the graph has per-node colours.
   struct Colour {
@@ -58,12 +60,21 @@ struct Parameters {
     double background_reach = 0.0;  ///< reach of a background click's evidence; 0: none
   };
 
+  /// The box as a constraint on the refinement (refinement_guard.h).
+  struct Guard {
+    /// An iteration whose object spans less than this times the previous one's is refused; 0: off.
+    double collapse_ratio = 0.5;
+    /// Final labels spanning less of the box are replaced by the best candidate; 0: off.
+    double fallback_span = 0.2;
+  };
+
   Energy energy;
   NormalFilter normal_filter;
   BoxEdge box_edge;
   ComponentFilter component_filter;
   Colour colour;
   Clicks clicks;
+  Guard guard;
   /// Cap on the graph-cut solves of the iterative refinement (it stops sooner when the labels
   /// no longer change).
   int max_iterations = 10;

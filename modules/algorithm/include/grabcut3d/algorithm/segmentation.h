@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "grabcut3d/algorithm/colour_term.h"
@@ -25,7 +26,12 @@ struct SegmentationResult {
   /// The colour term took part in at least one cut (colour.weight > 0, the graph has colours,
   /// and both F and the rest had colour samples).
   bool colour_active = false;
-  double energy = 0.0;  ///< E(L) of the final labels under the last data term
+  /// Why the labels are not the last cut's (refinement_guard.h), empty when they are:
+  /// "collapse: ..." (an iteration was refused) or "empty: ..." (the box was left nearly
+  /// uncovered and a candidate was taken instead).
+  std::string fallback;
+  int refused_iteration = 0;  ///< the iteration the collapse guard refused (0: none)
+  double energy = 0.0;        ///< E(L) of the final labels under the last data term
   std::vector<double> energy_per_iteration;
   EdgeWeights weights;  ///< normalisers and per-link terms, for reports and tests
   StageTimings timings;

@@ -1,0 +1,96 @@
+// The box as a constraint on the refinement: an iteration that collapses the object is refused,
+// and a box never comes back empty without a fallback reason.
+
+#include <gtest/gtest.h>
+
+#include "flat_scene.h"
+#include "grabcut3d/algorithm/refinement_guard.h"
+#include "grabcut3d/algorithm/segmentation.h"
+
+namespace grabcut3d {
+namespace {
+
+std::int64_t count(const NodeMask& mask) {
+  std::int64_t n = 0;
+  for (auto m : mask) n += m;
+  return n;
+}
+
+// On a flat patch nothing but the distance to B holds the object, so each iteration erodes it
+// from the sides: the refinement shrinks the object step by step.
+SegmentationResult flatPatch(double gamma, int max_iterations, double collapse_ratio,
+                             double fallback_span) {
+  const testing::FlatScene scene = testing::flatScene();
+  Parameters parameters = testing::flatSceneParameters(0.0);
+  parameters.energy.gamma = gamma;
+  parameters.max_iterations = max_iterations;
+  parameters.guard.collapse_ratio = collapse_ratio;
+  parameters.guard.fallback_span = fallback_span;
+  return GrabCutSolver(scene.graph, parameters).segment(Prompt::ofBoxes({testing::flatSceneBox()}));
+}
+
+TEST(RefinementGuard, SpanIsTheBoxSpanOfTheLabels) {
+  const testing::FlatScene scene = testing::flatScene();
+  const std::vector<BoxPrompt> boxes = {testing::flatSceneBox()};
+  const RefinementGuard guard(scene.graph->positions, boxes, Parameters::Guard{});
+  EXPECT_NEAR(guard.span(scene.foreground), 1.0, 0.05);  // F fills its box
+  EXPECT_NEAR(guard.span(scene.red), (19.0 - 11.0 + 1.0) / 21.0, 0.05);
+  EXPECT_EQ(guard.span(NodeMask(scene.foreground.size(), 0)), 0.0);
+  EXPECT_TRUE(guard.collapses(0.9, 0.4));
+  EXPECT_FALSE(guard.collapses(0.9, 0.5));
+  EXPECT_TRUE(guard.leavesBoxUncovered(0.1));
+  EXPECT_FALSE(guard.leavesBoxUncovered(0.3));
+  // Without boxes every span is 1: neither rule fires on click-only prompts.
+  const std::vector<BoxPrompt> none;
+  EXPECT_EQ(RefinementGuard(scene.graph->positions, none, {}).span(scene.red), 1.0);
+}
+
+TEST(RefinementGuard, AnIterationThatCollapsesTheObjectIsNotTaken) {
+  // Unguarded, gamma 5 erodes the patch to nothing in ten iterations.
+  const SegmentationResult unguarded = flatPatch(5.0, 10, 0.0, 0.0);
+  EXPECT_EQ(count(unguarded.labels), 0);
+  EXPECT_TRUE(unguarded.fallback.empty());
+  // A strict guard refuses the first iteration that shrinks the span by more than 5%, and keeps
+  // the labels before it: those of a refinement capped one iteration earlier.
+  const SegmentationResult guarded = flatPatch(5.0, 10, 0.95, 0.0);
+  ASSERT_GT(guarded.refused_iteration, 1);
+  EXPECT_EQ(guarded.iterations, guarded.refused_iteration);
+  EXPECT_EQ(
+      guarded.fallback.rfind("collapse: iteration " + std::to_string(guarded.refused_iteration), 0),
+      0u)
+      << guarded.fallback;
+  const SegmentationResult before = flatPatch(5.0, guarded.refused_iteration - 1, 0.0, 0.0);
+  EXPECT_EQ(guarded.labels, before.labels);
+  EXPECT_GT(count(guarded.labels), 0);
+  EXPECT_EQ(guarded.energy_per_iteration.size(), before.energy_per_iteration.size());
+}
+
+TEST(RefinementGuard, ABoxNeverReturnsAnEmptyObjectWithoutAFallbackReason) {
+  // The erosion with the fallback alone: the widest iteration (the first) is taken.
+  const SegmentationResult widest = flatPatch(5.0, 10, 0.0, 0.2);
+  EXPECT_EQ(widest.labels, flatPatch(5.0, 1, 0.0, 0.0).labels);
+  EXPECT_EQ(widest.fallback.rfind("empty: ", 0), 0u) << widest.fallback;
+  EXPECT_NE(widest.fallback.find("widest iteration"), std::string::npos) << widest.fallback;
+  // At the default gamma the cheapest cut of a flat patch is no object at all, from the first
+  // cut on: the box's region is taken (F is one part, so all of it).
+  const SegmentationResult region = flatPatch(150.0, 10, 0.5, 0.2);
+  EXPECT_EQ(count(region.labels), region.initial_foreground);
+  EXPECT_NE(region.fallback.find("the box's region"), std::string::npos) << region.fallback;
+  // Over smoothness weights from weak to strong, with the library's guard: never empty, and
+  // where the labels are not the last cut's there is a reason.
+  for (double gamma : {0.5, 2.0, 5.0, 20.0, 150.0, 1000.0}) {
+    Parameters defaults;
+    const SegmentationResult r =
+        flatPatch(gamma, defaults.max_iterations, defaults.guard.collapse_ratio,
+                  defaults.guard.fallback_span);
+    EXPECT_GT(r.object_nodes, 0) << "gamma " << gamma;
+    EXPECT_EQ(r.object_nodes, count(r.labels));
+  }
+  // Switched off, the empty answer comes back as it is, with no reason.
+  const SegmentationResult off = flatPatch(150.0, 10, 0.0, 0.0);
+  EXPECT_EQ(off.object_nodes, 0);
+  EXPECT_TRUE(off.fallback.empty());
+}
+
+}  // namespace
+}  // namespace grabcut3d
