@@ -108,6 +108,34 @@ TEST(Segmentation, CutFollowsTheConcaveCrease) {
   EXPECT_EQ(result.labels, truth);
 }
 
+TEST(Segmentation, ABoxThatFramesOneObjectAndCutsANeighbourKeepsTheFramedOne) {
+  // A block (x 6-10, y 3-7) framed by the box, and a ridge (y 10-12) that runs across the
+  // whole floor, so the box cuts it: inside the box the ridge is a bigger surface than the block,
+  // but it goes on outside, where it is background.
+  MeshArrays mesh = testing::grid(16, 16);
+  for (auto& p : mesh.points) {
+    if (p.x() >= 6 && p.x() <= 10 && p.y() >= 3 && p.y() <= 7) p.z() = 3.0f;
+    if (p.y() >= 10 && p.y() <= 12) p.z() = 3.0f;
+  }
+  auto graph = std::make_shared<SurfaceGraph>(buildFaceGraph(mesh));
+  std::vector<std::uint8_t> box(graph->numNodes(), 0), block(graph->numNodes(), 0),
+      ridge(graph->numNodes(), 0);
+  std::int64_t ridge_in_box = 0, block_faces = 0;
+  for (std::int32_t f = 0; f < graph->numNodes(); ++f) {
+    const Eigen::Vector3d& c = graph->positions[f];
+    box[f] = c.x() > 2 && c.x() < 14 && c.y() > 1.5 && c.y() < 12.5;
+    block[f] = c.z() > 0.5 && c.y() < 8.5;
+    ridge[f] = c.z() > 0.5 && c.y() > 8.5;
+    ridge_in_box += ridge[f] && box[f], block_faces += block[f];
+  }
+  ASSERT_GT(ridge_in_box, block_faces);  // by area alone, the ridge would win
+  const SegmentationResult result =
+      GrabCutSolver(graph, Parameters{}).segment(Prompt::ofForeground(box));
+  EXPECT_GE(testing::maskIou(result.labels, block), 0.95);
+  for (std::int32_t f = 0; f < graph->numNodes(); ++f)
+    if (ridge[f]) EXPECT_FALSE(result.labels[f]) << "ridge face " << f;
+}
+
 TEST(Segmentation, IsDeterministic) {
   std::mt19937 random(21);
   auto graph = std::make_shared<SurfaceGraph>(testing::randomGraph(500, 3.0, random));
