@@ -29,20 +29,34 @@ SegmentationResult flatPatch(double gamma, int max_iterations, double collapse_r
   return GrabCutSolver(scene.graph, parameters).segment(Prompt::ofBoxes({testing::flatSceneBox()}));
 }
 
-TEST(RefinementGuard, SpanIsTheBoxSpanOfTheLabels) {
+TEST(RefinementGuard, SpanIsTheExtentOfTheLabelsOverTheBoxRegions) {
   const testing::FlatScene scene = testing::flatScene();
   const std::vector<BoxPrompt> boxes = {testing::flatSceneBox()};
-  const RefinementGuard guard(scene.graph->positions, boxes, Parameters::Guard{});
-  EXPECT_NEAR(guard.span(scene.foreground), 1.0, 0.05);  // F fills its box
-  EXPECT_NEAR(guard.span(scene.red), (19.0 - 11.0 + 1.0) / 21.0, 0.05);
+  const Parameters::Guard parameters{0.5, 0.2};
+  const RefinementGuard guard(scene.graph->positions, scene.foreground, boxes, parameters);
+  EXPECT_DOUBLE_EQ(guard.span(scene.foreground), 1.0);  // F spans itself
+  // The red patch against F, in pixels (u = x, v = y here): triangle centroids run from 1/3
+  // past the patch's first grid line to 1/3 before its last, plus the pixel itself.
+  const double third = 1.0 / 3.0;
+  EXPECT_NEAR(guard.span(scene.red),
+              (19.0 - 11.0 - 2 * third + 1.0) / (25.0 - 5.0 - 2 * third + 1.0), 1e-9);
   EXPECT_EQ(guard.span(NodeMask(scene.foreground.size(), 0)), 0.0);
   EXPECT_TRUE(guard.collapses(0.9, 0.4));
   EXPECT_FALSE(guard.collapses(0.9, 0.5));
   EXPECT_TRUE(guard.leavesBoxUncovered(0.1));
   EXPECT_FALSE(guard.leavesBoxUncovered(0.3));
+  // A second, much wider box from the same camera: F is the intersection, and the span is
+  // measured against F's extent in each box, so the wide box changes nothing.
+  std::vector<BoxPrompt> two = {boxes[0], boxes[0]};
+  two[1].rect = {0, 0, 29, 29};
+  EXPECT_NEAR(
+      RefinementGuard(scene.graph->positions, scene.foreground, two, parameters).span(scene.red),
+      guard.span(scene.red), 1e-12);
   // Without boxes every span is 1: neither rule fires on click-only prompts.
   const std::vector<BoxPrompt> none;
-  EXPECT_EQ(RefinementGuard(scene.graph->positions, none, {}).span(scene.red), 1.0);
+  EXPECT_EQ(
+      RefinementGuard(scene.graph->positions, scene.foreground, none, parameters).span(scene.red),
+      1.0);
 }
 
 TEST(RefinementGuard, AnIterationThatCollapsesTheObjectIsNotTaken) {

@@ -46,6 +46,31 @@ done
   --labels "$work/again.txt" > /dev/null || fail "second run failed"
 cmp -s "$work/again.txt" "$work/labels_1.txt" || fail "labels differ between two runs"
 
+# Never empty without a reason: a box drawn on the bare floor below object 1 (its prompt's
+# camera, the rectangle moved under it) holds nothing the cut keeps; the box's guard falls back,
+# says so on stdout and in the report, and the labels are not empty. With the fallback off the
+# empty answer comes back, with no reason.
+if command -v python3 > /dev/null; then
+  python3 - "$work/scene/object_1.prompt.json" "$work/floor.json" <<'PY'
+import json, sys
+prompt = json.load(open(sys.argv[1]))
+u0, v0, u1, v1 = prompt["boxes"][0]["rect"]
+prompt["boxes"][0]["rect"] = [u0, v1 + 5, u1, v1 + 60]
+json.dump(prompt, open(sys.argv[2], "w"))
+PY
+  expect_exit 0 "fallback: empty" "$cli" segment --mesh "$work/scene/scene.ply" \
+    --prompt "$work/floor.json" --labels "$work/fallback.txt" --report "$work/fallback.json"
+  grep -q '"fallback": "empty: ' "$work/fallback.json" || fail "report lacks the fallback reason"
+  grep -q '^1$' "$work/fallback.txt" || fail "the fallback's labels are empty"
+  expect_exit 0 "" "$cli" segment --mesh "$work/scene/scene.ply" --prompt "$work/floor.json" \
+    --labels "$work/empty.txt" --fallback-span 0 --report "$work/empty.json"
+  grep -q '^1$' "$work/empty.txt" && fail "--fallback-span 0: expected the empty answer"
+  grep -q '"fallback": ""' "$work/empty.json" || fail "--fallback-span 0: the report gives a reason"
+  grep -q "fallback:" "$work/out.txt" && fail "--fallback-span 0: stdout gives a reason"
+else
+  echo "SKIP: the fallback check needs python3 to write its prompt"
+fi
+
 # The colour term: a mesh without vertex colours leaves it off (same labels, and a note).
 expect_exit 0 "the colour term stayed off" "$cli" segment --mesh "$work/scene/scene.ply" \
   --prompt "$work/scene/object_1.prompt.json" --labels "$work/colour.txt" --colour-weight 1 \

@@ -132,9 +132,10 @@ TEST(ClickPrompt, ClicksInTheMeshClassHoldOnTheBoxRegionAndTheWholeGraph) {
 // The protocol's user (clicks at the centre of the largest error, from the box's camera) on
 // boxes scaled about the tight box's centre: too large (2.5) the box holds a neighbour that the
 // cut takes instead of object 2, and one object click brings the target back; too small (0.9)
-// the box cuts through the object and the cut drops it all (docs/evaluation.md), and clicks
-// win back only the faces near them (outside the box stays hard background). The IoU never
-// falls with a click, and each clicked face has its label.
+// the box cuts through the object and the cut drops it all (docs/evaluation.md), unless the
+// box's guard falls back to a candidate and says so, and clicks win back only the faces near
+// them (outside the box stays hard background). The IoU never falls with a click, and each
+// clicked face has its label.
 TEST(ClickPrompt, ClicksAtTheLargestErrorFixTheNeighbourAndNeverHurt) {
   const SyntheticScene scene = generateSyntheticScene(SyntheticSceneSpec{20000, 3, 0.0, true, 4});
   auto mesh = std::make_shared<pcl::PolygonMesh>(polygonMeshFromArrays(scene.mesh));
@@ -154,6 +155,7 @@ TEST(ClickPrompt, ClicksAtTheLargestErrorFixTheNeighbourAndNeverHurt) {
       pcl::PointIndices faces;
       grabcut.segment(faces);
       std::vector<double> iou = {scoreBinary(grabcut.getResult().labels, truth).iou()};
+      const std::string box_fallback = grabcut.getResult().fallback;
       for (int k = 0; k < 3; ++k) {
         const SimulatedClick next = largestErrorCentre(graph, grabcut.getResult().labels, truth);
         if (next.node < 0) break;
@@ -171,7 +173,10 @@ TEST(ClickPrompt, ClicksAtTheLargestErrorFixTheNeighbourAndNeverHurt) {
         EXPECT_LT(iou.front(), 0.5);
         EXPECT_GE(iou.back(), 0.95);
       }
-      if (scale == 0.9) EXPECT_LT(iou.front(), 0.1) << "object " << object.label;
+      if (scale == 0.9)
+        EXPECT_TRUE(iou.front() < 0.1 || box_fallback.rfind("empty: ", 0) == 0)
+            << "object " << object.label << ": IoU " << iou.front() << ", fallback '"
+            << box_fallback << "'";
     }
   }
 }

@@ -84,6 +84,29 @@ std::vector<std::uint8_t> surfaceCrossingTheBox(const SurfaceGraph& graph,
   return crossing;
 }
 
+Eigen::Vector2d boxExtent(const std::vector<Eigen::Vector3d>& points,
+                          const std::vector<std::uint8_t>& flags, const BoxPrompt& box) {
+  if (flags.size() != points.size())
+    throw Error("box span: " + std::to_string(flags.size()) + " flags for " +
+                std::to_string(points.size()) + " points");
+  const PixelRect& rect = box.rect;
+  double u_min = std::numeric_limits<double>::infinity(), u_max = -u_min;
+  double v_min = u_min, v_max = -u_min;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (!flags[i]) continue;
+    const Eigen::Vector3d c = box.camera.toCamera(points[i]);
+    if (!(c.z() > 0.0)) continue;
+    const Eigen::Vector2d pixel = box.camera.project(c);
+    const double u = std::clamp(pixel.x(), rect.u_min, rect.u_max);
+    const double v = std::clamp(pixel.y(), rect.v_min, rect.v_max);
+    u_min = std::min(u_min, u), u_max = std::max(u_max, u);
+    v_min = std::min(v_min, v), v_max = std::max(v_max, v);
+  }
+  if (!(u_max >= u_min)) return Eigen::Vector2d::Zero();
+  // A rectangle one pixel wide spans its own point: extents count the pixel itself.
+  return {u_max - u_min + 1.0, v_max - v_min + 1.0};
+}
+
 double boxSpan(const std::vector<Eigen::Vector3d>& points, const std::vector<std::uint8_t>& flags,
                const std::vector<BoxPrompt>& boxes) {
   if (flags.size() != points.size())
@@ -91,23 +114,10 @@ double boxSpan(const std::vector<Eigen::Vector3d>& points, const std::vector<std
                 std::to_string(points.size()) + " points");
   double span = 1.0;
   for (const BoxPrompt& box : boxes) {
-    const PixelRect& rect = box.rect;
-    double u_min = std::numeric_limits<double>::infinity(), u_max = -u_min;
-    double v_min = u_min, v_max = -u_min;
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      if (!flags[i]) continue;
-      const Eigen::Vector3d c = box.camera.toCamera(points[i]);
-      if (!(c.z() > 0.0)) continue;
-      const Eigen::Vector2d pixel = box.camera.project(c);
-      const double u = std::clamp(pixel.x(), rect.u_min, rect.u_max);
-      const double v = std::clamp(pixel.y(), rect.v_min, rect.v_max);
-      u_min = std::min(u_min, u), u_max = std::max(u_max, u);
-      v_min = std::min(v_min, v), v_max = std::max(v_max, v);
-    }
-    if (!(u_max >= u_min)) return 0.0;
-    // A rectangle one pixel wide spans its own point: extents count the pixel itself.
-    const double width = rect.u_max - rect.u_min + 1.0, height = rect.v_max - rect.v_min + 1.0;
-    span = std::min({span, (u_max - u_min + 1.0) / width, (v_max - v_min + 1.0) / height});
+    const Eigen::Vector2d extent = boxExtent(points, flags, box);
+    const double width = box.rect.u_max - box.rect.u_min + 1.0,
+                 height = box.rect.v_max - box.rect.v_min + 1.0;
+    span = std::min({span, extent.x() / width, extent.y() / height});
   }
   return span;
 }

@@ -1,5 +1,6 @@
 #include "grabcut3d/algorithm/segmentation.h"
 
+#include <sstream>
 #include <string>
 
 #include "grabcut3d/algorithm/box_edge_prior.h"
@@ -57,6 +58,14 @@ NodeMask boxForeground(const SurfaceGraph& graph, const Prompt& prompt, StageTim
   return given;
 }
 
+// A span in a reason: three decimals.
+std::string spanText(double span) {
+  std::ostringstream text;
+  text.precision(3);
+  text << std::fixed << span;
+  return text.str();
+}
+
 }  // namespace
 
 SegmentationResult GrabCutSolver::segment(const Prompt& prompt) const {
@@ -105,7 +114,7 @@ SegmentationResult GrabCutSolver::segment(const Prompt& prompt) const {
 
   // The refinement: data term -> capacities -> solve -> prior -> filter -> constraints, until
   // the labels stop changing, the cap, or an iteration that collapses the object.
-  const RefinementGuard guard(graph.positions, prompt.boxes, p.guard);
+  const RefinementGuard guard(graph.positions, box_foreground, prompt.boxes, p.guard);
   double span = guard.span(foreground);
   NodeMask widest;  // the iteration's labels that span the box best: the fallback's candidate
   double widest_span = -1.0;
@@ -143,8 +152,8 @@ SegmentationResult GrabCutSolver::segment(const Prompt& prompt) const {
     if (result.iterations > 1 && guard.collapses(span, labels_span)) {
       result.refused_iteration = result.iterations;
       result.fallback = "collapse: iteration " + std::to_string(result.iterations) +
-                        " shrank the object's span of the box from " + std::to_string(span) +
-                        " to " + std::to_string(labels_span) + "; the labels before it are kept";
+                        " shrank the object's span of the box from " + spanText(span) + " to " +
+                        spanText(labels_span) + "; the labels before it are kept";
       break;
     }
     result.energy = segmentationEnergy(graph, result.weights, data, foreground, labels, p, colour);
@@ -156,9 +165,9 @@ SegmentationResult GrabCutSolver::segment(const Prompt& prompt) const {
   }
   if (guard.leavesBoxUncovered(span)) {
     // The box says the answer is wrong: the widest iteration, else the strongest part of F.
-    const std::string what = "empty: the object spans " + std::to_string(span) +
-                             " of the box (expected at least " +
-                             std::to_string(p.guard.fallback_span) + "); ";
+    const std::string what = "empty: the object spans " + spanText(span) +
+                             " of the box (expected at least " + spanText(p.guard.fallback_span) +
+                             "); ";
     if (!guard.leavesBoxUncovered(widest_span)) {
       foreground = widest, span = widest_span;
       result.fallback = what + "the widest iteration's labels are taken";

@@ -44,6 +44,12 @@ std::vector<std::uint8_t> surfaceCrossingTheBox(const SurfaceGraph& graph,
 double boxSpan(const std::vector<Eigen::Vector3d>& points, const std::vector<std::uint8_t>& flags,
                const std::vector<BoxPrompt>& boxes);
 
+/// The extent in pixels (u, v) of the flagged points' projections in `box`, clamped to its
+/// rectangle and counting the pixel itself (one point: 1 x 1); (0, 0) when none is in front of
+/// the camera. boxSpan divides it by the rectangle's extent.
+Eigen::Vector2d boxExtent(const std::vector<Eigen::Vector3d>& points,
+                          const std::vector<std::uint8_t>& flags, const BoxPrompt& box);
+
 /// `labels` without surfaceCrossingTheBox(...) when what remains still spans at least
 /// `min_span` of every box (boxSpan): the target fills its box, so a removal that leaves too
 /// little of it ate the target (a tight box cuts the target's own surface, or the flood leaked
