@@ -267,6 +267,7 @@ void writeSweep(const std::string& folder,
 int main(int argc, char** argv) try {
   std::string suite, data, out, method_list, images, label_digest;
   std::vector<std::string> variants;
+  std::string jitter_list;
   bool jitter = false, do_sweep = false, tune_peers = false, ablation = false;
   int clicks = 0;
   Parameters click_parameters;
@@ -285,6 +286,9 @@ int main(int argc, char** argv) try {
       "folders made by grabcut3d generate)")("out", po::value(&out), "output folder (created)")(
       "methods", po::value(&method_list), "comma-separated subset of the methods")(
       "jitter", po::bool_switch(&jitter), "also the fixed set of box jitters")(
+      "jitter-methods", po::value(&jitter_list),
+      "with --jitter: only these methods (comma-separated) get the jitters (default: ours, "
+      "box_only, the ablation's and --variant's, LCCP and MinCut)")(
       "ablation", po::bool_switch(&ablation),
       "also ours with each idea beyond the paper off in turn (grabcut3d_without_visibility, "
       "grabcut3d_without_hole_bridge, grabcut3d_without_normal_filter, "
@@ -341,13 +345,15 @@ int main(int argc, char** argv) try {
     throw Error("--clicks must lie in [1, 50], got " + std::to_string(clicks));
   if (clicks > 0 && suite == "psb")
     throw Error("--clicks: the click protocol runs on the synthetic and osd suites only");
-  std::set<std::string> only;
-  {
-    std::stringstream list(method_list);
+  const auto nameSet = [](const std::string& text) {
+    std::set<std::string> names;
+    std::stringstream list(text);
     std::string item;
     while (std::getline(list, item, ','))
-      if (!item.empty()) only.insert(item);
-  }
+      if (!item.empty()) names.insert(item);
+    return names;
+  };
+  const std::set<std::string> only = nameSet(method_list), jittered = nameSet(jitter_list);
   std::filesystem::create_directories(out);
   if (!std::filesystem::is_directory(out)) throw Error(out + ": cannot create the folder");
 
@@ -383,8 +389,11 @@ int main(int argc, char** argv) try {
         // The ablation's variants get the jitters too: the visibility weight is about them.
         const bool ablation_variant =
             m.name.rfind("grabcut3d_without_", 0) == 0 || m.name.rfind("variant_", 0) == 0;
-        if (jitter &&
-            (ours_or_floor || ablation_variant || m.name == "pcl_lccp" || m.name == "pcl_mincut"))
+        const bool gets_jitters = jittered.empty()
+                                      ? ours_or_floor || ablation_variant || m.name == "pcl_lccp" ||
+                                            m.name == "pcl_mincut"
+                                      : jittered.count(m.name) > 0;
+        if (jitter && gets_jitters)
           for (std::size_t j = 0; j < jitters.size(); ++j)
             evaluator.run(
                 c, m, "jitter" + std::to_string(j),
