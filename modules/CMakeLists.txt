@@ -9,6 +9,7 @@ add_subdirectory(synthetic)
 add_subdirectory(evaluation)
 add_subdirectory(viewer)
 add_subdirectory(cloud)
+add_subdirectory(python)  # on where pybind11 is found (its CMakeLists says)
 # grabcut3d::core: the whole (algorithm, mesh, io) under the name existing users link.
 add_library(grabcut3d_core INTERFACE)
 add_library(grabcut3d::core ALIAS grabcut3d_core)

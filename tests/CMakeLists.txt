@@ -6,6 +6,8 @@ find_package(GTest REQUIRED)
 #   viewer  the viewer and rendering, under xvfb-run (left out of the sanitized run: Mesa's
 #           software OpenGL is not built with ASan)
 #   slow    whole-project builds (the package consumer, the algorithm without PCL)
+#   python  the Python module's pytest files (left out of the sanitized run: no Python module
+#           is built with the sanitizers)
 # scripts/test-sanitized.sh runs the labels unit and apps.
 
 # grabcut3d_add_test(NAME SOURCES ... LIBS ... [LABEL l]): one GoogleTest executable, its cases
@@ -38,3 +40,4 @@ add_subdirectory(apps)
 add_subdirectory(viewer)
 add_subdirectory(robustness)
 add_subdirectory(fuzz)
+add_subdirectory(python)

@@ -71,16 +71,12 @@ std::string rectText(const PixelRect& r) {
 /// the image is an error, partly outside is clipped to it.
 BoxPrompt frameBox(const std::string& file, const PinholeCamera& camera, const PixelRect& rect) {
   try {
-    validateBoxPrompt({camera, rect, std::nullopt});
+    return clippedPixelBox(camera, rect);
   } catch (const Error& error) {
     std::string message = error.what();
     if (message.rfind("box 0: ", 0) == 0) message = message.substr(7);
     throw Error(file + ": the box " + rectText(rect) + " does not fit the frame: " + message);
   }
-  const PixelRect clipped{std::max(0.0, rect.u_min), std::max(0.0, rect.v_min),
-                          std::min(double(camera.width - 1), rect.u_max),
-                          std::min(double(camera.height - 1), rect.v_max)};
-  return pixelBox(camera, clipped);
 }
 
 /// The OpenNI2 source of CAPTURE: an .oni recording (its path) or "openni2:[URI]" (a live

@@ -4,17 +4,16 @@
 
 #include <boost/program_options/value_semantic.hpp>
 
+#include "grabcut3d/algorithm/parameter_fields.h"
+
 namespace grabcut3d::apps {
 
 namespace po = boost::program_options;
 
 namespace {
 
-// The field's name and the field itself, from one spelling of its path.
-#define GRABCUT3D_FIELD(path)          \
-#path, [](Parameters & p) -> auto& { \
-    return p.path;                     \
-  }
+// The field's name and the field itself (the library's table, parameter_fields.h).
+#define GRABCUT3D_FIELD(path) #path, parameterField(#path).in
 
 const std::vector<ParameterOption> kOptions = {
     {"gamma", GRABCUT3D_FIELD(energy.gamma), "smoothness weight (against the data term)"},

@@ -10,7 +10,7 @@
 
 #include <boost/program_options/options_description.hpp>
 
-#include "grabcut3d/algorithm/parameters.h"
+#include "grabcut3d/algorithm/parameter_fields.h"
 
 namespace grabcut3d::apps {
 
@@ -19,7 +19,7 @@ struct ParameterOption {
   const char* flag;   ///< the long name, e.g. "gamma" for --gamma
   const char* field;  ///< the field as validateParameters names it, e.g. "energy.gamma"
   /// The field in a given Parameters.
-  std::variant<double& (*)(Parameters&), int& (*)(Parameters&), bool& (*)(Parameters&)> in;
+  ParameterAccessor in;
   const char* help;  ///< what it does; the flag's help reads "field: help"
 
   /// The group of the field ("energy", "clicks", ...; "" for max_iterations).

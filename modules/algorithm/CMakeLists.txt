@@ -9,6 +9,7 @@ grabcut3d_add_module(algorithm
     src/geodesic.cpp
     # energy: parameters, the normal filter, edge weights, data term, colour
     src/parameters.cpp
+    src/parameter_fields.cpp
     src/normal_filter.cpp
     src/edge_weights.cpp
     src/data_term.cpp

@@ -16,6 +16,7 @@ grabcut3d_add_test(test_algorithm
     test_max_flow.cpp
     test_mesh_graph.cpp
     test_normal_filter.cpp
+    test_parameter_fields.cpp
     test_segmentation.cpp
     test_stage_timer.cpp
     test_visibility.cpp

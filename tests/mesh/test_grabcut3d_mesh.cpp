@@ -3,10 +3,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <thread>
+
 #include "grabcut3d/algorithm/error.h"
 #include "grabcut3d/evaluation/binary_scores.h"
 #include "grabcut3d/mesh/grabcut3d_mesh.h"
 #include "grabcut3d/mesh/mesh_conversion.h"
+#include "grabcut3d/mesh/mesh_view.h"
 #include "grabcut3d/synthetic/synthetic_scene.h"
 #include "test_meshes.h"
 
@@ -111,6 +115,42 @@ TEST(GrabCut3DMesh, InputIsReadOnceAndBothOutputsAgree) {
   pcl::PointIndices vtk_faces;
   from_vtk.segment(vtk_faces);
   EXPECT_EQ(vtk_faces.indices, faces.indices);
+
+  // The same through a view of flat arrays (the Python binding's numpy arrays), read in place.
+  GrabCut3DMesh from_view;
+  from_view.setInputView(viewOfMeshArrays(scene.mesh));
+  from_view.setBoxes({scene.objects[0].loose_box});
+  pcl::PointIndices view_faces;
+  from_view.segment(view_faces);
+  EXPECT_EQ(view_faces.indices, faces.indices);
+  EXPECT_THROW(from_view.segment(object), Error);  // the object mesh needs a PCL input
+}
+
+// The library keeps no shared mutable state: segmentations on eight threads at once, each of
+// its own scene, give the labels they give one after another.
+TEST(GrabCut3DMesh, ConcurrentSegmentationsGiveTheSequentialLabels) {
+  constexpr int kThreads = 8;
+  std::vector<SyntheticScene> scenes;
+  for (int k = 0; k < kThreads; ++k)
+    scenes.push_back(generateSyntheticScene(
+        SyntheticSceneSpec{8000, 2, 0.05, k % 2 == 0, std::uint32_t(10 + k)}));
+  auto labelsOf = [&](int k) {
+    GrabCut3DMesh grabcut;
+    grabcut.setInputView(viewOfMeshArrays(scenes[k].mesh));
+    grabcut.setBoxes({scenes[k].objects[0].loose_box});
+    pcl::PointIndices faces;
+    grabcut.segment(faces);
+    return grabcut.getResult().labels;
+  };
+  std::vector<std::vector<std::uint8_t>> sequential, concurrent(kThreads);
+  for (int k = 0; k < kThreads; ++k) sequential.push_back(labelsOf(k));
+  std::vector<std::thread> threads;
+  for (int k = 0; k < kThreads; ++k) threads.emplace_back([&, k] { concurrent[k] = labelsOf(k); });
+  for (std::thread& thread : threads) thread.join();
+  for (int k = 0; k < kThreads; ++k) {
+    EXPECT_GT(std::count(sequential[k].begin(), sequential[k].end(), 1), 0) << "scene " << k;
+    EXPECT_EQ(concurrent[k], sequential[k]) << "scene " << k;
+  }
 }
 
 TEST_P(SyntheticScenes, BoxRegionGivesTheLabelsOfTheWholeGraph) {

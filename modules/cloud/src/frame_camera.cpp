@@ -1,5 +1,6 @@
 #include "grabcut3d/cloud/frame_camera.h"
 
+#include <algorithm>
 #include <string>
 
 #include "grabcut3d/algorithm/error.h"
@@ -25,6 +26,14 @@ BoxPrompt pixelBox(const PinholeCamera& camera, const PixelRect& rect) {
   box.rect = rect;
   validateBoxPrompt(box);
   return box;
+}
+
+BoxPrompt clippedPixelBox(const PinholeCamera& camera, const PixelRect& rect) {
+  validateBoxPrompt({camera, rect, std::nullopt});
+  const PixelRect clipped{std::max(0.0, rect.u_min), std::max(0.0, rect.v_min),
+                          std::min(double(camera.width - 1), rect.u_max),
+                          std::min(double(camera.height - 1), rect.v_max)};
+  return pixelBox(camera, clipped);
 }
 
 }  // namespace grabcut3d

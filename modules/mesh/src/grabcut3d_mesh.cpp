@@ -51,6 +51,7 @@ GrabCut3DMesh::~GrabCut3DMesh() = default;
 void GrabCut3DMesh::setInputMesh(const pcl::PolygonMesh::ConstPtr& mesh) {
   mesh_ = mesh;
   polydata_ = nullptr;
+  user_view_.reset();
   view_.reset();
   vertex_scan_ = {};
   vertex_colours_.reset();
@@ -67,6 +68,15 @@ void GrabCut3DMesh::setInputPolyData(const vtkSmartPointer<vtkPolyData>& polydat
   polydata_ = polydata;
 }
 
+void GrabCut3DMesh::setInputView(const MeshView& view) {
+  setInputMesh(nullptr);
+  user_view_ = view;
+}
+
+bool GrabCut3DMesh::hasMeshInput() const {
+  return mesh_ || polydata_ || user_view_;
+}
+
 void GrabCut3DMesh::setInputGraph(const std::shared_ptr<const SurfaceGraph>& graph) {
   setInputMesh(nullptr);
   graph_ = graph;
@@ -77,7 +87,9 @@ void GrabCut3DMesh::setInputGraph(const std::shared_ptr<const SurfaceGraph>& gra
 void GrabCut3DMesh::prepareInput() {
   if (view_) return;
   Stopwatch watch;
-  MeshView view = mesh_ ? viewOfPolygonMesh(*mesh_) : viewOfPolyData(polydata_);
+  MeshView view = mesh_        ? viewOfPolygonMesh(*mesh_)
+                  : user_view_ ? *user_view_
+                               : viewOfPolyData(polydata_);
   if (view.num_faces == 0) throw Error("GrabCut3DMesh: the input mesh has no faces");
   vertex_scan_ = scanVertices(view);
   view_ = std::move(view);
@@ -86,7 +98,7 @@ void GrabCut3DMesh::prepareInput() {
 
 std::shared_ptr<const SurfaceGraph> GrabCut3DMesh::getGraph() {
   if (graph_) return graph_;
-  if (!mesh_ && !polydata_) throw Error("GrabCut3DMesh: no input; call setInputMesh first");
+  if (!hasMeshInput()) throw Error("GrabCut3DMesh: no input; call setInputMesh first");
   prepareInput();
   Stopwatch watch;
   // The whole graph needs the whole mesh as flat arrays: one copy, counted with the adjacency.
@@ -105,14 +117,15 @@ std::shared_ptr<const SurfaceGraph> GrabCut3DMesh::getGraph() {
 
 const std::vector<Eigen::Vector3f>& GrabCut3DMesh::vertexColours() {
   if (!vertex_colours_) {
-    vertex_colours_ =
-        mesh_ ? grabcut3d::vertexColours(mesh_->cloud) : grabcut3d::vertexColours(polydata_.Get());
+    vertex_colours_ = mesh_       ? grabcut3d::vertexColours(mesh_->cloud)
+                      : polydata_ ? grabcut3d::vertexColours(polydata_.Get())
+                                  : std::vector<Eigen::Vector3f>();
   }
   return *vertex_colours_;
 }
 
 void GrabCut3DMesh::initCompute() {
-  if (!graph_ && !mesh_ && !polydata_) {
+  if (!graph_ && !hasMeshInput()) {
     throw Error("GrabCut3DMesh: no input; call setInputMesh first");
   }
   if (boxes_.empty()) throw Error("GrabCut3DMesh: no boxes; call setBoxes with at least one box");

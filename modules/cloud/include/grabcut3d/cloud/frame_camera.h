@@ -16,4 +16,8 @@ PinholeCamera kinectCamera(int width = 640, int height = 480);
 /// `camera`; validated (validateBoxPrompt), so a rectangle outside the image throws Error.
 BoxPrompt pixelBox(const PinholeCamera& camera, const PixelRect& rect);
 
+/// The same box with `rect` clipped to the image, as a box drawn past a frame's edge means:
+/// a rectangle wholly outside the image (or invalid otherwise) throws validateBoxPrompt's Error.
+BoxPrompt clippedPixelBox(const PinholeCamera& camera, const PixelRect& rect);
+
 }  // namespace grabcut3d

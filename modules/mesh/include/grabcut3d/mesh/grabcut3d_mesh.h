@@ -55,6 +55,10 @@ class GrabCut3DMesh {
   pcl::PolygonMesh::ConstPtr getInputMesh() const { return mesh_; }
   /// The scene as VTK polydata (its Polys are the faces).
   void setInputPolyData(const vtkSmartPointer<vtkPolyData>& polydata);
+  /// The scene as a view of arrays the caller owns (mesh_view.h: numpy arrays, MeshArrays),
+  /// read in place; they must outlive this object, or the next setInput*, unchanged. Such an
+  /// input has no colours, and segment(pcl::PolygonMesh&) needs a PCL mesh instead.
+  void setInputView(const MeshView& view);
   /// Any prebuilt surface graph (a mesh's face graph, or a point cloud's neighbour graph):
   /// every later stage reads only this.
   void setInputGraph(const std::shared_ptr<const SurfaceGraph>& graph);
@@ -67,7 +71,8 @@ class GrabCut3DMesh {
   /// hits first, and that face with its geodesic disc (Parameters::Clicks::radius_links) takes the
   /// click's label in the next segment() (GrabCutSolver::segment with clicks). A click whose ray
   /// hits no face makes segment() throw Error naming the click ("click 2: ..."). Clicks need a
-  /// mesh input (setInputMesh, setInputPolyData): a user's graph has no faces to pick.
+  /// mesh input (setInputMesh, setInputPolyData, setInputView): a user's graph has no faces to
+  /// pick.
   ///
   /// The graph is kept between segment() calls: with the boxes unchanged, adding a click reuses
   /// the box region's graph (or the whole graph) and only runs the cut again. A click whose disc
@@ -130,10 +135,13 @@ class GrabCut3DMesh {
     bool with_colours = false;  // the graph carries the faces' colours
   };
 
+  bool hasMeshInput() const;  // a PCL, VTK or user's mesh (not a graph)
+
   pcl::PolygonMesh::ConstPtr mesh_;
   vtkSmartPointer<vtkPolyData> polydata_;
-  std::optional<MeshView> view_;  // the mesh input, read in place
-  VertexScan vertex_scan_;        // of view_, for the frustum test
+  std::optional<MeshView> user_view_;  // setInputView's
+  std::optional<MeshView> view_;       // the mesh input, read in place
+  VertexScan vertex_scan_;             // of view_, for the frustum test
   std::optional<std::vector<Eigen::Vector3f>> vertex_colours_;
   std::shared_ptr<const SurfaceGraph> graph_;  // the whole graph, or the user's
   bool graph_from_user_ = false;
