@@ -16,6 +16,9 @@ packages=(
   # `grabcut3d capture` reads .oni recordings and devices through PCL's OpenNI2Grabber: the
   # OpenNI2 headers, and the runtime with its OniFile driver (recordings) and PS1080 driver.
   libopenni2-dev libopenni2-0
+  # The Python module (modules/python) and its tests: pybind11 and Python's headers to build it,
+  # numpy for its arrays, pytest to run its tests, Open3D for the example and its test.
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-open3d
 )
 
 missing=()
