@@ -8,7 +8,7 @@ A prompt is the dict of the prompt file ({"boxes": [...], "clicks": [...]}, see 
 path to one, a Box, a list of Boxes or a Prompt. Parameters are keyword arguments
 (parameter_defaults() lists them). Bad input raises grabcut3d.Error, a ValueError, with the
 library's message; an unknown parameter raises TypeError. The segmentations release the GIL
-and may run on several threads at once (docs/python.md).
+and may run on several threads at once, one GrabCut3DMesh per thread (README.md, Python).
 """
 
 import json
@@ -24,8 +24,6 @@ from ._grabcut3d import (
     GrabCut3DMesh,
     Prompt,
     Result,
-    load_frame,
-    load_mesh,
     parameter_defaults,
     parameter_fields,
 )
@@ -69,6 +67,19 @@ def read_prompt(path):
     return json.loads(to_prompt(os.fspath(path)).to_json())
 
 
+def load_mesh(path):
+    """Reads a mesh file (PLY, OBJ, STL, VTK, VTP) as (vertices (N, 3) float32, faces): an
+    (M, k) int32 array when every face has k corners, else a list of int32 arrays. The library's
+    reader, so the arrays are the CLI's mesh; ValueError naming the file when it cannot be read."""
+    return _grabcut3d._load_mesh(os.fspath(path))
+
+
+def load_frame(path):
+    """Reads an organized depth frame (.pcd) as (points (H, W, 3) float32, NaN where there is no
+    return; colours (H, W, 3) uint8), as `grabcut3d capture` reads it."""
+    return _grabcut3d._load_frame(os.fspath(path))
+
+
 def segment(vertices, faces, prompt, **parameters):
     """The object of a mesh in the prompt's box(es): one uint8 per face, 1 for the object.
 
@@ -85,8 +96,10 @@ def segment(vertices, faces, prompt, **parameters):
 def segment_cloud(points, prompt, colours=None, normals=None, **parameters):
     """The object of a point cloud in the prompt's box(es): the indices (int64, increasing) of
     its points. points (N, 3); NaN points are skipped. colours (N, 3): uint8, or floats in
-    [0, 1] as Open3D's; they matter with colour_weight > 0. normals (N, 3): used as given,
-    else estimated from the neighbours. Point clouds take no clicks."""
+    [0, 1] as Open3D's; they matter with colour_weight > 0. normals (N, 3): used as given
+    (pointing outwards), else estimated from the neighbours and turned towards the first box's
+    camera, the side the user saw (so a closed surface's far side gets inward normals: give
+    normals, or the points that camera sees). Point clouds take no clicks."""
     request = to_prompt(prompt)
     if request.clicks:
         raise Error("segment_cloud: point clouds take no clicks (clicks pick mesh faces)")

@@ -40,8 +40,7 @@ void viewVertices(py::handle object, MeshInput& input) {
   const bool is_float = py::isinstance<py::array_t<float>>(array);
   const bool is_double = py::isinstance<py::array_t<double>>(array);
   if (array.ndim() != 2 || array.shape(1) != 3 || !(is_float || is_double))
-    throw Error("vertices: expected an (N, 3) array of float32 or float64, got " +
-                describe(array));
+    throw Error("vertices: expected an (N, 3) array of float32 or float64, got " + describe(array));
   if (hasNegativeStride(array))  // the view reads forward from the first vertex
     array = py::module_::import("numpy").attr("ascontiguousarray")(array);
   MeshView& view = input.view;

@@ -46,9 +46,10 @@ py::array_t<T> toNumpy(std::vector<T>&& values, std::vector<py::ssize_t> shape) 
   return py::array_t<T>(shape, owned->data(), free);
 }
 
-/// Parameters from a dict of keyword arguments named as docs/python.md says (energy.gamma is
-/// `gamma`, normal_filter.iterations is `normal_filter_iterations`, ...); TypeError naming an
-/// unknown name or a value of the wrong type, then Error (ValueError) for a value out of range.
+/// Parameters from a dict of keyword arguments named as the README's Python section says
+/// (energy.gamma is `gamma`, normal_filter.iterations is `normal_filter_iterations`, ...);
+/// TypeError naming an unknown name or a value of the wrong type, then Error (ValueError) for a
+/// value out of range.
 Parameters parametersFromKwargs(const py::dict& kwargs, Parameters parameters = {});
 /// The keyword names with their default values, in the order of parameters.h.
 py::dict parameterDefaults();

@@ -63,6 +63,14 @@ py::array_t<std::int64_t> segmentCloudOf(const py::array_t<double>& points,
     py::gil_scoped_release release;
     GrabCut3DCloud<PointT> grabcut;
     grabcut.setInputCloud(cloud);
+    if constexpr (!pcl::traits::has_normal_v<PointT>) {
+      if (!boxes.empty()) {  // none: segment() says so
+        // Estimated normals turned towards the first box's camera: the side the user saw.
+        CloudGraphOptions options;
+        options.viewpoint = boxes.front().camera.centre();
+        grabcut.setGraphOptions(options);
+      }
+    }
     grabcut.setBoxes(boxes);
     grabcut.setParameters(parameters);
     grabcut.segment(object);
@@ -192,9 +200,7 @@ void bindCloud(py::module_& m) {
         py::arg("normals"), py::arg("parameters"));
   m.def("_segment_frame", &segmentFrame, py::arg("frame"), py::arg("rect"), py::arg("camera"),
         py::arg("parameters"));
-  m.def("load_frame", &loadFrame, py::arg("path"),
-        "Reads an organized depth frame (.pcd) as (points (H, W, 3) float32, NaN where no\n"
-        "return; colours (H, W, 3) uint8).");
+  m.def("_load_frame", &loadFrame, py::arg("path"));  // grabcut3d.load_frame
 }
 
 }  // namespace grabcut3d::python

@@ -95,9 +95,9 @@ py::tuple loadMeshArrays(const std::string& path) {
     arrays = toMeshArrays(viewOfPolygonMesh(loadMesh(path)));
   }
   const auto num_points = static_cast<py::ssize_t>(arrays.points.size());
-  std::vector<float> coordinates(reinterpret_cast<const float*>(arrays.points.data()),
-                                 reinterpret_cast<const float*>(arrays.points.data()) +
-                                     3 * arrays.points.size());
+  std::vector<float> coordinates(
+      reinterpret_cast<const float*>(arrays.points.data()),
+      reinterpret_cast<const float*>(arrays.points.data()) + 3 * arrays.points.size());
   py::array vertices = toNumpy(std::move(coordinates), {num_points, 3});
   // Faces of one size as an (M, k) array, else a list of polygons.
   const std::int32_t num_faces = arrays.numFaces();
@@ -152,8 +152,7 @@ void bindMesh(py::module_& m) {
              return grabcut;
            }),
            "Keyword arguments: the parameters (parameter_defaults()).")
-      .def("set_input_mesh", &PyGrabCut3DMesh::setInputMesh, py::arg("vertices"),
-           py::arg("faces"),
+      .def("set_input_mesh", &PyGrabCut3DMesh::setInputMesh, py::arg("vertices"), py::arg("faces"),
            "vertices: (N, 3) float32 or float64; faces: (M, 3) int32 or int64, or a list of "
            "polygons.")
       .def("set_boxes", &PyGrabCut3DMesh::setBoxes, py::arg("boxes"))
@@ -174,9 +173,7 @@ void bindMesh(py::module_& m) {
 
   m.def("_segment", &segmentMesh, py::arg("vertices"), py::arg("faces"), py::arg("boxes"),
         py::arg("clicks"), py::arg("parameters"));
-  m.def("load_mesh", &loadMeshArrays, py::arg("path"),
-        "Reads a mesh file (PLY, OBJ, STL, VTK, VTP) as (vertices (N, 3) float32, faces): an\n"
-        "(M, k) int32 array when every face has k corners, else a list of int32 arrays.");
+  m.def("_load_mesh", &loadMeshArrays, py::arg("path"));  // grabcut3d.load_mesh
 }
 
 }  // namespace grabcut3d::python

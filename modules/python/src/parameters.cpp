@@ -68,8 +68,8 @@ Parameters parametersFromKwargs(const py::dict& kwargs, Parameters parameters) {
     const std::string keyword = py::str(key);
     const ParameterField* field = fieldOfKeyword(keyword);
     if (!field)
-      throw py::type_error("unexpected keyword argument '" + keyword +
-                           "': the parameters are " + keywordList());
+      throw py::type_error("unexpected keyword argument '" + keyword + "': the parameters are " +
+                           keywordList());
     std::visit([&](auto in) { assign(in(parameters), keyword, value); }, field->in);
   }
   validateParameters(parameters);
@@ -91,7 +91,8 @@ void bindParameters(py::module_& m) {
         "groups' as group_field (normal_filter_iterations, box_edge_max_distance), and\n"
         "max_iterations.");
   m.def(
-      "parameter_fields", [] {
+      "parameter_fields",
+      [] {
         py::dict out;
         for (const ParameterField& field : parameterFields())
           out[py::str(keywordOf(field.name))] = field.name;

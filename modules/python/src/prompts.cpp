@@ -32,7 +32,8 @@ py::array_t<double> mapRows(py::handle points, const char* name, F f) {
   const double* p = in.data();
   double* q = out.mutable_data();
   for (py::ssize_t i = 0; i < n; ++i) {
-    const Eigen::Matrix<double, D, 1> row = f(Eigen::Vector3d(p[3 * i], p[3 * i + 1], p[3 * i + 2]));
+    const Eigen::Matrix<double, D, 1> row =
+        f(Eigen::Vector3d(p[3 * i], p[3 * i + 1], p[3 * i + 2]));
     for (int d = 0; d < D; ++d) q[D * i + d] = row[d];
   }
   return out;
@@ -78,7 +79,8 @@ void bindPrompts(py::module_& m) {
       .def(
           "to_camera",
           [](const PinholeCamera& c, py::handle points) {
-            return mapRows<3>(points, "points", [&](const Eigen::Vector3d& p) { return c.toCamera(p); });
+            return mapRows<3>(points, "points",
+                              [&](const Eigen::Vector3d& p) { return c.toCamera(p); });
           },
           py::arg("points"), "World points (N, 3) in camera coordinates (N, 3).")
       .def(
@@ -91,10 +93,11 @@ void bindPrompts(py::module_& m) {
           "The pixels (N, 2) of world points (N, 3); meaningless for points behind the camera.")
       .def("__repr__", &cameraRepr);
 
-  py::class_<BoxPrompt>(m, "Box",
-                        "A box drawn by the user: the camera it was drawn in, the pixel "
-                        "rectangle (u_min, v_min,\n"
-                        "u_max, v_max; bounds included) and an optional camera-z range (near, far).")
+  py::class_<BoxPrompt>(
+      m, "Box",
+      "A box drawn by the user: the camera it was drawn in, the pixel "
+      "rectangle (u_min, v_min,\n"
+      "u_max, v_max; bounds included) and an optional camera-z range (near, far).")
       .def(py::init([](const PinholeCamera& camera, const std::array<double, 4>& rect,
                        std::optional<std::pair<double, double>> depth) {
              BoxPrompt box{camera, rectOf(rect), depth};
@@ -130,16 +133,16 @@ void bindPrompts(py::module_& m) {
   py::class_<Click>(m, "Click",
                     "A corrective click: the pixel (u, v) of a camera, on the object (True) or the "
                     "background.")
-      .def(py::init([](const PinholeCamera& camera, const std::array<double, 2>& pixel,
-                       bool object) {
-             Click click{camera, Eigen::Vector2d(pixel[0], pixel[1]), object};
-             validateClick(click);
-             return click;
-           }),
+      .def(py::init(
+               [](const PinholeCamera& camera, const std::array<double, 2>& pixel, bool object) {
+                 Click click{camera, Eigen::Vector2d(pixel[0], pixel[1]), object};
+                 validateClick(click);
+                 return click;
+               }),
            py::arg("camera"), py::arg("pixel"), py::arg("object") = true)
       .def_readonly("camera", &Click::camera)
-      .def_property_readonly("pixel",
-                             [](const Click& c) { return py::make_tuple(c.pixel.x(), c.pixel.y()); })
+      .def_property_readonly(
+          "pixel", [](const Click& c) { return py::make_tuple(c.pixel.x(), c.pixel.y()); })
       .def_readonly("object", &Click::object);
 
   py::class_<PromptFile>(m, "Prompt", "The boxes and clicks of a prompt file.")
