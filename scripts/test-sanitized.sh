@@ -5,7 +5,8 @@
 # Leak checking is off: VTK and PCL keep singletons alive until exit, which LeakSanitizer reports
 # as leaks of libraries we do not build; the rest of ASan and UBSan stay on.
 # Left out by label: viewer (Mesa's software OpenGL is not built with ASan and is slow under it)
-# and slow (builds of other projects: the installed package's consumer, the algorithm alone).
+# and slow (builds of other projects: the installed package's consumer, the algorithm alone),
+# and python (said below, when it runs).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${GRABCUT3D_SANITIZE_BUILD_DIR:-$root/build-sanitize}
@@ -19,5 +20,8 @@ cmake --build "$build" -j "${GRABCUT3D_JOBS:-2}" --target \
   grabcut3d grabcut3d_eval fuzz_prompt fuzz_segment fuzz_ply
 export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:halt_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+echo "test-sanitized: skipped: the Python tests (label python): the interpreter is not built" \
+  "with ASan, whose runtime must be the first library a process loads, so the sanitized build" \
+  "has no Python module (scripts/test.sh runs them)"
 cd "$build"
 ctest --output-on-failure -j "${GRABCUT3D_JOBS:-2}" -L '^(unit|apps)$'
