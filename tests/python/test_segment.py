@@ -163,3 +163,46 @@ def test_box_and_camera():
     assert list(box.contains([[0.1, 0.2, 2.0], [0.1, 0.2, 4.0], [-1, 0, 2]])) == [True, False, False]
     kinect = grabcut3d.Camera.kinect(320, 240)
     assert kinect.fx == 262.5 and kinect.cx == 159.5
+
+
+@pytest.mark.parametrize("form", ["float32", "float64", "strided", "fortran"])
+def test_vertices_are_read_in_place(form):
+    # The class reads the arrays set when it segments: an array changed in between (which the
+    # docstring says not to do) shows whether it was copied. Moved out of the box, no face is in
+    # it.
+    vertices, faces = grabcut3d.load_mesh(SCENE)
+    vertices = {"float32": vertices, "float64": vertices.astype(np.float64),
+                "strided": np.hstack([vertices, vertices])[:, :3],
+                "fortran": np.asfortranarray(vertices)}[form]
+    grabcut = grabcut3d.GrabCut3DMesh()
+    grabcut.set_input_mesh(vertices, faces)
+    grabcut.set_boxes(grabcut3d.to_prompt(demo_prompt(1)).boxes)
+    vertices[:, 0] += 100.0
+    grabcut.segment()
+    assert grabcut.result.initial_foreground == 0
+
+
+def test_faces_are_read_in_place():
+    vertices, faces = grabcut3d.load_mesh(SCENE)
+    for dtype in (np.int32, np.int64):
+        faces_of_dtype = faces.astype(dtype)
+        grabcut = grabcut3d.GrabCut3DMesh()
+        grabcut.set_input_mesh(vertices, faces_of_dtype)
+        grabcut.set_boxes(grabcut3d.to_prompt(demo_prompt(1)).boxes)
+        reference = grabcut3d.segment(vertices, faces, demo_prompt(1))
+        faces_of_dtype[:] = faces_of_dtype[::-1]  # the same faces, in reverse order
+        np.testing.assert_array_equal(grabcut.segment(), reference[::-1])
+
+
+def test_every_public_name_has_a_docstring_and_a_type_hint():
+    import ast
+    stub = os.path.join(os.path.dirname(grabcut3d.__file__), "__init__.pyi")
+    with open(stub) as f:
+        tree = ast.parse(f.read())
+    declared = {node.name for node in tree.body
+                if isinstance(node, (ast.FunctionDef, ast.ClassDef))}
+    for name in grabcut3d.__all__:
+        assert name in declared, f"{name} is missing from __init__.pyi"
+        assert getattr(grabcut3d, name).__doc__, f"{name} has no docstring"
+    for name in ("set_input_mesh", "set_boxes", "set_clicks", "segment", "set_parameters"):
+        assert getattr(grabcut3d.GrabCut3DMesh, name).__doc__, name

@@ -29,6 +29,9 @@ from ._grabcut3d import (
 )
 from . import _grabcut3d
 
+Error.__doc__ = """Bad input (an array's shape or dtype, a NaN, an index out of range, a prompt missing a
+key, a file that cannot be read): a ValueError with the library's message, naming the problem."""
+
 __all__ = [
     "Box", "Camera", "Click", "Error", "GrabCut3DMesh", "Prompt", "Result", "load_frame",
     "load_mesh", "parameter_defaults", "parameter_fields", "read_prompt", "segment",

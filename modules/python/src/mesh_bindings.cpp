@@ -155,8 +155,11 @@ void bindMesh(py::module_& m) {
       .def("set_input_mesh", &PyGrabCut3DMesh::setInputMesh, py::arg("vertices"), py::arg("faces"),
            "vertices: (N, 3) float32 or float64; faces: (M, 3) int32 or int64, or a list of "
            "polygons.")
-      .def("set_boxes", &PyGrabCut3DMesh::setBoxes, py::arg("boxes"))
-      .def("set_clicks", &PyGrabCut3DMesh::setClicks, py::arg("clicks"))
+      .def("set_boxes", &PyGrabCut3DMesh::setBoxes, py::arg("boxes"),
+           "The Boxes (one or more views); other boxes than the last segment()'s rebuild the "
+           "graph.")
+      .def("set_clicks", &PyGrabCut3DMesh::setClicks, py::arg("clicks"),
+           "Corrective Clicks, in order (a later one overrides an earlier); [] for none.")
       .def("set_parameters", &PyGrabCut3DMesh::setParameters,
            "Replaces every parameter: the ones given, the rest at their defaults.")
       .def("segment", &PyGrabCut3DMesh::segment,
