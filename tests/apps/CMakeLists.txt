@@ -10,9 +10,16 @@ if(GRABCUT3D_BUILD_APPS)
     SOURCES test_parameter_options.cpp
     LIBS grabcut3d_app_common)
 endif()
+# With the Python module, the installed one too (modules/python/CMakeLists.txt installs it).
+set(python_install "")
+if(TARGET grabcut3d_python)
+  get_target_property(python grabcut3d_python GRABCUT3D_PYTHON_EXECUTABLE)
+  set(python_install ${python} ${GRABCUT3D_PYTHON_INSTALL_DIR})
+endif()
 add_test(NAME package_consumer
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_package.sh
-    ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/consumer)
+    ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/consumer ${python_install}
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(package_consumer PROPERTIES TIMEOUT 600 LABELS slow)
 # grabcut3d_eval on a tiny data set per suite (the real-data ones skip when
 # ../shared/datasets is absent).
