@@ -62,6 +62,11 @@ set(package_files __init__.py __init__.pyi py.typed)
 foreach(file ${package_files})
   configure_file(grabcut3d/${file} ${package_dir}/${file} COPYONLY)
 endforeach()
+# The interpreter it is built for, which the package's import error names where another one,
+# without numpy, imports it (the compiled part cannot load without numpy).
+file(CONFIGURE OUTPUT ${package_dir}/_build.py
+  CONTENT "# Written by modules/python/CMakeLists.txt.\nBUILT_FOR = \"@Python3_EXECUTABLE@\"\n"
+  @ONLY)
 
 # The site directory of the install prefix, as this Python names it: Debian's scheme for its
 # own packages (lib/python3/dist-packages, where /usr/bin/python3 looks under /usr), else the
@@ -80,4 +85,5 @@ print(sysconfig.get_path('purelib', scheme, vars={'base': '', 'platbase': ''}).l
 endif()
 install(TARGETS grabcut3d_python LIBRARY DESTINATION ${GRABCUT3D_PYTHON_INSTALL_DIR}/grabcut3d)
 list(TRANSFORM package_files PREPEND grabcut3d/)
-install(FILES ${package_files} DESTINATION ${GRABCUT3D_PYTHON_INSTALL_DIR}/grabcut3d)
+install(FILES ${package_files} ${package_dir}/_build.py
+        DESTINATION ${GRABCUT3D_PYTHON_INSTALL_DIR}/grabcut3d)

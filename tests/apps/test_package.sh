@@ -42,7 +42,7 @@ import os, sys
 import grabcut3d
 prefix = sys.argv[1]
 assert grabcut3d.__file__.startswith(prefix), f"grabcut3d imported from {grabcut3d.__file__}"
-for name in ("__init__.pyi", "py.typed"):
+for name in ("__init__.pyi", "py.typed", "_build.py"):
     assert os.path.exists(os.path.join(os.path.dirname(grabcut3d.__file__), name)), name
 vertices, faces = grabcut3d.load_mesh("datasets/demo/scene.ply")
 labels = grabcut3d.segment(vertices, faces, "datasets/demo/object_1.prompt.json")

@@ -179,3 +179,14 @@ def test_bad_clouds_and_frames():
     expect_value_error("camera's image", grabcut3d.segment_frame, np.ones((48, 64)), (0, 0, 3, 3),
                        camera=grabcut3d.Camera())
     expect_value_error("rect", grabcut3d.segment_frame, np.ones((48, 64)), (100, 100, 200, 200))
+
+
+def test_an_interpreter_without_numpy_is_told_which_one_the_module_is_for():
+    import subprocess
+    import sys
+    # numpy made unimportable, as in an interpreter that has none (pyenv's, say).
+    run = subprocess.run([sys.executable, "-c", "import sys; sys.modules['numpy'] = None; "
+                          "import grabcut3d"], capture_output=True, text=True)
+    assert run.returncode != 0
+    assert "grabcut3d needs numpy" in run.stderr and "the module was built for /" in run.stderr, \
+        run.stderr

@@ -13,8 +13,16 @@ and may run on several threads at once, one GrabCut3DMesh per thread (README.md,
 
 import json
 import os
+import sys
 
-import numpy as _np
+try:
+    import numpy as _np
+except ImportError as _error:  # another interpreter than the one it was built for, say
+    from ._build import BUILT_FOR
+
+    raise ImportError(
+        f"grabcut3d needs numpy, which {sys.executable} cannot import; the module was built for "
+        f"{BUILT_FOR} (Debian: python3-numpy)") from _error
 
 from ._grabcut3d import (
     Box,
