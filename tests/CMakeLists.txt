@@ -6,9 +6,9 @@ find_package(GTest REQUIRED)
 #   viewer  the viewer and rendering, under xvfb-run (left out of the sanitized run: Mesa's
 #           software OpenGL is not built with ASan)
 #   slow    whole-project builds (the package consumer, the algorithm without PCL)
-#   python  the Python module's pytest files (left out of the sanitized run: no Python module
-#           is built with the sanitizers)
-# scripts/test-sanitized.sh runs the labels unit and apps.
+#   python  the Python module's pytest files (in the sanitized run, the interpreter gets the
+#           sanitizers' runtimes preloaded: tests/python)
+# scripts/test-sanitized.sh runs the labels unit, apps and python.
 
 # grabcut3d_add_test(NAME SOURCES ... LIBS ... [LABEL l]): one GoogleTest executable, its cases
 # registered with ctest one by one under label l (default unit).

@@ -3,11 +3,11 @@
 # into the Python site directory of the install prefix.
 #
 # On by default where pybind11 and Python's headers are found; skipped, with a message saying
-# why, where they are not, or under the sanitizers (a Python interpreter is not built with ASan,
-# which must be the first library loaded: the Python tests are left out of the sanitized run).
-if(GRABCUT3D_SANITIZE OR GRABCUT3D_FUZZ)
-  message(STATUS "grabcut3d: the Python module is skipped in sanitizer and fuzz builds "
-                 "(the interpreter is not built with ASan)")
+# why, where they are not, or in fuzz builds. In the sanitizer build it is built with ASan and
+# UBSan, and its tests run the interpreter with their runtimes preloaded (tests/python), as ASan's
+# must be the first library a process loads and the interpreter is not built with it.
+if(GRABCUT3D_FUZZ)
+  message(STATUS "grabcut3d: the Python module is skipped in fuzz builds")
   return()
 endif()
 # Debian's python3, where python3-numpy, -pytest and -open3d put their modules (an interpreter
