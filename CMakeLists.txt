@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.16)
+cmake_minimum_required(VERSION 3.18)
 # VTK 9.1's config (found directly or through PCL) needs language C for its MPI::MPI_C probe.
 project(grabcut3d VERSION 0.1.0 LANGUAGES C CXX)
 
