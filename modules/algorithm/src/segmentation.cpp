@@ -1,6 +1,5 @@
 #include "grabcut3d/algorithm/segmentation.h"
 
-#include <sstream>
 #include <string>
 
 #include "grabcut3d/algorithm/box_edge_prior.h"
@@ -58,14 +57,6 @@ NodeMask boxForeground(const SurfaceGraph& graph, const Prompt& prompt, StageTim
   return given;
 }
 
-// A span in a reason: three decimals.
-std::string spanText(double span) {
-  std::ostringstream text;
-  text.precision(3);
-  text << std::fixed << span;
-  return text.str();
-}
-
 }  // namespace
 
 SegmentationResult GrabCutSolver::segment(const Prompt& prompt) const {
@@ -114,12 +105,10 @@ SegmentationResult GrabCutSolver::segment(const Prompt& prompt) const {
 
   // The refinement: data term -> capacities -> solve -> prior -> filter -> constraints, until
   // the labels stop changing, the cap, or an iteration that collapses the object.
-  const RefinementGuard guard(graph.positions, box_foreground, prompt.boxes, p.guard);
-  double span = guard.span(foreground);
-  NodeMask widest;  // the iteration's labels that span the box best: the fallback's candidate
-  double widest_span = -1.0;
+  RefinementGuard guard(graph.positions, box_foreground, prompt.boxes, p.guard);
   DataTerm data;
   ColourTerm colour;
+  NodeMask labels;  // after the loop: the F of the last data term
   while (result.iterations < p.max_iterations) {
     auto data_timing = timer.stage("data_term");
     data = computeDataTerm(graph, result.weights, foreground, p);
@@ -129,7 +118,6 @@ SegmentationResult GrabCutSolver::segment(const Prompt& prompt) const {
     network.setCapacities(data, colour, foreground, clicks.perNode());
     network.setWarmStart(data);
     data_timing.stop();
-    NodeMask labels;
     {
       auto solve_timing = timer.stage("max_flow");
       network.solve();
@@ -148,38 +136,30 @@ SegmentationResult GrabCutSolver::segment(const Prompt& prompt) const {
       clicks.apply(labels);
       result.converged = fixed_point || labels == foreground;
     }
-    const double labels_span = guard.span(labels);
-    if (result.iterations > 1 && guard.collapses(span, labels_span)) {
+    if (!guard.accept(labels, result.iterations)) {
       result.refused_iteration = result.iterations;
-      result.fallback = "collapse: iteration " + std::to_string(result.iterations) +
-                        " shrank the object's span of the box from " + spanText(span) + " to " +
-                        spanText(labels_span) + "; the labels before it are kept";
+      labels = foreground;
       break;
     }
     result.energy = segmentationEnergy(graph, result.weights, data, foreground, labels, p, colour);
     result.energy_per_iteration.push_back(result.energy);
-    span = labels_span;
-    if (span > widest_span) widest = labels, widest_span = span;
-    foreground = std::move(labels);
+    std::swap(foreground, labels);
     if (last || result.converged) break;
   }
-  if (guard.leavesBoxUncovered(span)) {
-    // The box says the answer is wrong: the widest iteration, else the strongest part of F.
-    const std::string what = "empty: the object spans " + spanText(span) +
-                             " of the box (expected at least " + spanText(p.guard.fallback_span) +
-                             "); ";
-    if (!guard.leavesBoxUncovered(widest_span)) {
-      foreground = widest, span = widest_span;
-      result.fallback = what + "the widest iteration's labels are taken";
-    } else {
-      foreground = component_filter.active() ? component_filter.apply(box_foreground, data, colour)
-                                             : box_foreground;
-      clicks.apply(foreground);
-      result.fallback = what + "the box's region is taken";
-    }
+  const NodeMask& last_data_foreground = labels;
+  NodeMask answer = guard.settle(std::move(foreground), [&] {
+    NodeMask region = component_filter.active()
+                          ? component_filter.apply(box_foreground, data, colour)
+                          : box_foreground;
+    clicks.apply(region);
+    return region;
+  });
+  result.fallback = guard.reason();
+  if (result.fallback.rfind("empty: ", 0) == 0) {
     result.energy =
-        segmentationEnergy(graph, result.weights, data, box_foreground, foreground, p, colour);
+        segmentationEnergy(graph, result.weights, data, last_data_foreground, answer, p, colour);
   }
+  foreground = std::move(answer);
   result.labels = std::move(foreground);
   result.object_nodes = countSet(result.labels);
   return result;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -20,13 +21,16 @@ namespace grabcut3d {
 /// Not in Meyer and Do's paper. Two rules:
 /// - an iteration whose object spans less than `collapse_ratio` times the previous labels' span
 ///   shrank the object to a sliver of itself: it is refused, and the refinement stops with the
-///   previous labels;
+///   previous labels (accept);
 /// - final labels spanning less than `fallback_span` leave the box nearly uncovered: the answer
-///   is wrong, and the best candidate is taken instead (the caller's choice), with a reason.
-/// Without boxes (clicks only) every span is 1 and neither rule fires.
+///   is wrong, and the widest iteration's labels are taken instead, else the box's region
+///   (settle).
+/// Without boxes (clicks only) every span is 1 and neither rule fires. With both rules off no
+/// span is measured.
 class RefinementGuard {
  public:
-  /// `points`: node positions; `box_foreground`: F, one flag per node (as the labels).
+  /// `points`: node positions; `box_foreground`: F, one flag per node (as the labels). Both are
+  /// referenced, not copied: they outlive the guard.
   RefinementGuard(const std::vector<Eigen::Vector3d>& points, const NodeMask& box_foreground,
                   const std::vector<BoxPrompt>& boxes, const Parameters::Guard& parameters);
 
@@ -37,11 +41,32 @@ class RefinementGuard {
   }
   bool leavesBoxUncovered(double span) const { return span < parameters_.fallback_span; }
 
+  /// Iteration `iteration`'s labels (1 for the first): true when the refinement takes them;
+  /// false when they collapse the object against the labels last taken (the first iteration
+  /// is always taken), and then reason() says so.
+  bool accept(const NodeMask& labels, int iteration);
+
+  /// The refinement's answer, given the labels it took last: those labels when they span
+  /// enough of the box; else the widest labels taken, else `box_region()` (called only then).
+  /// reason() says when the answer is not `labels`.
+  NodeMask settle(NodeMask labels, const std::function<NodeMask()>& box_region);
+
+  /// Why the labels are not the last cut's: "collapse: ..." or "empty: ..."; empty otherwise.
+  const std::string& reason() const { return reason_; }
+
  private:
+  bool enabled() const {
+    return parameters_.collapse_ratio > 0.0 || parameters_.fallback_span > 0.0;
+  }
+
   const std::vector<Eigen::Vector3d>& points_;
   const std::vector<BoxPrompt>& boxes_;
   std::vector<Eigen::Vector2d> region_extent_;  ///< per box, F's boxExtent
   Parameters::Guard parameters_;
+  double taken_span_ = 1.0;  ///< the span of the labels taken last
+  NodeMask widest_;          ///< the labels taken that span the box best
+  double widest_span_ = -1.0;
+  std::string reason_;
 };
 
 }  // namespace grabcut3d
