@@ -1,6 +1,8 @@
 // The occlusion join: two pieces of the object whose gap, seen from the box camera, is covered
 // by a nearer surface are one object partly hidden, and the component filter keeps them both.
 
+#include <optional>
+
 #include <gtest/gtest.h>
 
 #include "grabcut3d/algorithm/component_filter.h"
@@ -15,19 +17,24 @@ namespace {
 
 // Seen from above (the box camera at height 10): a wall in two pieces, x in [0, 4] and
 // [8, 12], y in [0, 6], at z = 0, and between them a strip x in [4, 8] at z = `strip_height`
-// (a can in front of the wall when above it). `right_height` lifts the right piece. The faces
-// are left piece, right piece, strip, in that order (48 each).
+// (a can in front of the wall when above it). `right_height` lifts the right piece. With a
+// `middle_height` a background surface lies under the strip at that height: the wall going on
+// behind it at 0 (a closed mesh has the surface an occluder hides), or the strip's own back. The
+// faces are left piece, right piece, strip, middle, in that order (48 each).
 struct OccludedWall {
   SurfaceGraph graph;
   std::vector<std::uint8_t> labels, foreground;  // the cut's object: both pieces; F: all
   std::vector<BoxPrompt> boxes;
 };
 
-OccludedWall occludedWall(float strip_height, float right_height = 0.0f, bool with_strip = true) {
+OccludedWall occludedWall(float strip_height, float right_height = 0.0f, bool with_strip = true,
+                          std::optional<float> middle_height = std::nullopt) {
   MeshArrays mesh = testing::withAppended(testing::grid(4, 6), testing::grid(4, 6),
                                           Eigen::Vector3f(8, 0, right_height));
   if (with_strip)
     mesh = testing::withAppended(mesh, testing::grid(4, 6), Eigen::Vector3f(4, 0, strip_height));
+  if (middle_height)
+    mesh = testing::withAppended(mesh, testing::grid(4, 6), Eigen::Vector3f(4, 0, *middle_height));
   OccludedWall wall{buildFaceGraph(mesh), {}, {}, {}};
   const std::int32_t n = wall.graph.numNodes();
   wall.labels.assign(n, 0);
@@ -58,6 +65,15 @@ TEST(OcclusionJoin, AWallInTwoPiecesBehindANearerSurfaceIsKeptWhole) {
   const std::vector<std::uint8_t> kept = filtered(wall);
   EXPECT_EQ(count(kept), 96);
   for (std::int32_t f = 96; f < wall.graph.numNodes(); ++f) EXPECT_FALSE(kept[f]) << f;
+}
+
+TEST(OcclusionJoin, JoinsNothingWhereTheMeshHasTheSurfaceBehindTheOccluder) {
+  // The same two pieces and strip, with the wall going on behind the strip: the cut parted the
+  // pieces, nothing of the mesh is missing between them.
+  EXPECT_EQ(count(filtered(occludedWall(2.0f, 0.0f, true, 0.0f))), 48);
+  // Surface behind the front by no more than the margin (a thin occluder's own back) is part of
+  // the occluder: the wall behind it is still missing.
+  EXPECT_EQ(count(filtered(occludedWall(2.0f, 0.0f, true, 1.5f))), 96);
 }
 
 TEST(OcclusionJoin, JoinsNothingWithoutAnOccluderOrADepthJump) {

@@ -58,6 +58,7 @@ OcclusionJoin::Grid OcclusionJoin::grid(const std::vector<Eigen::Vector3d>& poin
   g.rows = static_cast<std::int32_t>(std::ceil(height / side));
   g.front.assign(static_cast<std::size_t>(g.columns) * g.rows, -1);
   g.depth.assign(g.front.size(), kInfinity);
+  std::vector<double> deepest(g.front.size(), -kInfinity);
   for (const auto& [node, uvz] : seen) {
     const auto u =
         std::clamp(static_cast<std::int32_t>((uvz.x() - box.rect.u_min) / side), 0, g.columns - 1);
@@ -65,7 +66,10 @@ OcclusionJoin::Grid OcclusionJoin::grid(const std::vector<Eigen::Vector3d>& poin
         std::clamp(static_cast<std::int32_t>((uvz.y() - box.rect.v_min) / side), 0, g.rows - 1);
     const std::size_t cell = static_cast<std::size_t>(v) * g.columns + u;
     if (uvz.z() < g.depth[cell]) g.depth[cell] = uvz.z(), g.front[cell] = node;
+    deepest[cell] = std::max(deepest[cell], uvz.z());
   }
+  g.hides.resize(g.front.size());
+  for (std::size_t c = 0; c < g.front.size(); ++c) g.hides[c] = deepest[c] <= g.depth[c] + margin_;
   return g;
 }
 
@@ -125,7 +129,8 @@ std::vector<std::int32_t> OcclusionJoin::groups(const std::vector<std::int32_t>&
           const bool empty = g.front[d] < 0;
           if (!empty && !(g.depth[d] < start_depth[c] - margin_)) continue;
           visited_by[d] = source, start_depth[d] = start_depth[c];
-          occluder_depth[d] = empty ? occluder_depth[c] : std::min(occluder_depth[c], g.depth[d]);
+          occluder_depth[d] =
+              empty || !g.hides[d] ? occluder_depth[c] : std::min(occluder_depth[c], g.depth[d]);
           queue.push_back(d);
         }
       }

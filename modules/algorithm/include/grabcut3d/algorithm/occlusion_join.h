@@ -24,7 +24,11 @@ namespace grabcut3d {
 /// (scene units), with at least one such nearer cell on the path (the occluder, also nearer than
 /// the arrival by `margin`), and the two ends' depths differ by at most `continuity` (the hidden
 /// surface goes on at about the depth where it disappears). Surface in front of an object that
-/// meets it without a depth jump (the table before a cup's foot) is never crossed.
+/// meets it without a depth jump (the table before a cup's foot) is never crossed. The occluder
+/// must hide what is missing: at least one of its cells holds nothing behind its front node by
+/// more than `margin`. A scan seen from one side lacks the surface behind its occluders; a
+/// closed mesh has it (the occluder's back, the object's hidden part), and there the pieces are
+/// apart because the cut parted them, not because the mesh is missing between them.
 /// Not in Meyer and Do's paper; Parameters::ComponentFilter::occlusion_margin_links = 0 turns it
 /// off.
 class OcclusionJoin {
@@ -52,6 +56,7 @@ class OcclusionJoin {
     std::int32_t columns = 0, rows = 0;
     std::vector<std::int32_t> front;  ///< per cell, the nearest node of F, -1: empty
     std::vector<double> depth;        ///< per cell, its depth in the box camera
+    std::vector<std::uint8_t> hides;  ///< per cell, nothing of F behind the front by > margin
   };
   Grid grid(const std::vector<Eigen::Vector3d>& points, const NodeMask& box_foreground,
             const BoxPrompt& box, double points_per_cell) const;
