@@ -108,12 +108,15 @@ SegmentationResult GrabCutSolver::segment(const Prompt& prompt) const {
   RefinementGuard guard(graph.positions, box_foreground, prompt.boxes, p.guard);
   DataTerm data;
   ColourTerm colour;
+  const auto computeTerms = [&](const NodeMask& object_region) {
+    data = computeDataTerm(graph, result.weights, object_region, p);
+    clicks.addBackgroundEvidence(graph, result.weights, object_region, data);
+    colour = use_colour ? computeColourTerm(graph, object_region, colour_samples, p) : ColourTerm();
+  };
   NodeMask labels;  // after the loop: the F of the last data term
   while (result.iterations < p.max_iterations) {
     auto data_timing = timer.stage("data_term");
-    data = computeDataTerm(graph, result.weights, foreground, p);
-    clicks.addBackgroundEvidence(graph, result.weights, foreground, data);
-    colour = use_colour ? computeColourTerm(graph, foreground, colour_samples, p) : ColourTerm();
+    computeTerms(foreground);
     result.colour_active = result.colour_active || colour.active();
     network.setCapacities(data, colour, foreground, clicks.perNode());
     network.setWarmStart(data);
@@ -144,10 +147,14 @@ SegmentationResult GrabCutSolver::segment(const Prompt& prompt) const {
     result.energy = segmentationEnergy(graph, result.weights, data, foreground, labels, p, colour);
     result.energy_per_iteration.push_back(result.energy);
     std::swap(foreground, labels);
-    if (last || result.converged) break;
+    // Labels never reach beyond F, so no later iteration covers more of the box.
+    if (last || result.converged || guard.boxLeftUncovered()) break;
   }
-  const NodeMask& last_data_foreground = labels;
   NodeMask answer = guard.settle(std::move(foreground), [&] {
+    // The box's region, weighed by its own data term (the first iteration's): the last one
+    // may come from an F the refinement emptied.
+    labels = clicks.constrain(box_foreground);
+    computeTerms(labels);
     NodeMask region = component_filter.active()
                           ? component_filter.apply(box_foreground, data, colour)
                           : box_foreground;
@@ -156,8 +163,7 @@ SegmentationResult GrabCutSolver::segment(const Prompt& prompt) const {
   });
   result.fallback = guard.reason();
   if (result.fallback.rfind("empty: ", 0) == 0) {
-    result.energy =
-        segmentationEnergy(graph, result.weights, data, last_data_foreground, answer, p, colour);
+    result.energy = segmentationEnergy(graph, result.weights, data, labels, answer, p, colour);
   }
   foreground = std::move(answer);
   result.labels = std::move(foreground);

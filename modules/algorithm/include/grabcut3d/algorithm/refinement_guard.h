@@ -46,6 +46,9 @@ class RefinementGuard {
   /// is always taken), and then reason() says so.
   bool accept(const NodeMask& labels, int iteration);
 
+  /// The labels taken last leave the box uncovered (the fallback will replace them).
+  bool boxLeftUncovered() const { return enabled() && leavesBoxUncovered(taken_span_); }
+
   /// The refinement's answer, given the labels it took last: those labels when they span
   /// enough of the box; else the widest labels taken, else `box_region()` (called only then).
   /// reason() says when the answer is not `labels`.

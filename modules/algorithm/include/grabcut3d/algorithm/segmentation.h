@@ -31,7 +31,9 @@ struct SegmentationResult {
   /// uncovered and a candidate was taken instead).
   std::string fallback;
   int refused_iteration = 0;  ///< the iteration the collapse guard refused (0: none)
-  double energy = 0.0;        ///< E(L) of the final labels under the last data term
+  /// E(L) of the final labels under the last data term (the box region's own data term when
+  /// that region is the fallback).
+  double energy = 0.0;
   std::vector<double> energy_per_iteration;
   EdgeWeights weights;  ///< normalisers and per-link terms, for reports and tests
   StageTimings timings;
