@@ -4,8 +4,11 @@
 #include <gtest/gtest.h>
 
 #include "flat_scene.h"
+#include "grabcut3d/algorithm/mesh_graph.h"
 #include "grabcut3d/algorithm/refinement_guard.h"
 #include "grabcut3d/algorithm/segmentation.h"
+#include "test_cameras.h"
+#include "test_meshes.h"
 
 namespace grabcut3d {
 namespace {
@@ -104,6 +107,32 @@ TEST(RefinementGuard, ABoxNeverReturnsAnEmptyObjectWithoutAFallbackReason) {
   const SegmentationResult off = flatPatch(150.0, 10, 0.0, 0.0);
   EXPECT_EQ(off.object_nodes, 0);
   EXPECT_TRUE(off.fallback.empty());
+}
+
+TEST(RefinementGuard, TheBoxRegionIsTheSameAnswerHoweverLongTheRefinement) {
+  // Two flat sheets apart, x in [0, 10] and [12, 30], y in [0, 20], under the flat scene's box
+  // [5, 25]^2: F is two parts. At the default gamma the first cut is empty, so the answer is
+  // the box's region, weighed by its own data term: a refinement allowed ten cuts must not go
+  // on from the emptied F and weigh the region by that.
+  const MeshArrays mesh = testing::withAppended(testing::grid(10, 20), testing::grid(18, 20),
+                                                Eigen::Vector3f(12, 0, 0));
+  const auto graph = std::make_shared<SurfaceGraph>(buildFaceGraph(mesh));
+  const BoxPrompt box = testing::flatSceneBox();
+  const NodeMask inside = insideAllFrusta(graph->positions, {box});
+  std::vector<SegmentationResult> results;
+  for (int iterations : {1, 10}) {
+    Parameters parameters;
+    parameters.max_iterations = iterations;
+    results.push_back(GrabCutSolver(graph, parameters).segment(Prompt::ofBoxes({box})));
+    const SegmentationResult& r = results.back();
+    EXPECT_NE(r.fallback.find("the box's region"), std::string::npos) << r.fallback;
+    EXPECT_GT(r.object_nodes, 0) << iterations << " iterations";
+    EXPECT_EQ(r.iterations, 1) << "no cut after the one that left the box uncovered";
+    for (std::int32_t f = 0; f < graph->numNodes(); ++f)
+      if (!inside[f]) EXPECT_FALSE(r.labels[f]) << f;
+  }
+  EXPECT_EQ(results[0].labels, results[1].labels);
+  EXPECT_DOUBLE_EQ(results[0].energy, results[1].energy);
 }
 
 }  // namespace

@@ -30,14 +30,17 @@ RefinementGuard::RefinementGuard(const std::vector<Eigen::Vector3d>& points,
 }
 
 double RefinementGuard::span(const NodeMask& labels) const {
-  double span = 1.0;
+  if (region_extent_.empty()) return 1.0;
+  double widest = 0.0;
   for (std::size_t b = 0; b < region_extent_.size(); ++b) {
     const Eigen::Vector2d extent = boxExtent(points_, labels, boxes_[b]);
+    double span = 1.0;
     for (int axis = 0; axis < 2; ++axis)
       if (region_extent_[b][axis] > 0.0)
         span = std::min(span, extent[axis] / region_extent_[b][axis]);
+    widest = std::max(widest, span);
   }
-  return span;
+  return widest;
 }
 
 bool RefinementGuard::accept(const NodeMask& labels, int iteration) {

@@ -150,11 +150,9 @@ SegmentationResult GrabCutSolver::segment(const Prompt& prompt) const {
     // Labels never reach beyond F, so no later iteration covers more of the box.
     if (last || result.converged || guard.boxLeftUncovered()) break;
   }
+  // The box's region is the answer only when the first cut left the box uncovered: the
+  // refinement stopped there, so the region is weighed by its own data term.
   NodeMask answer = guard.settle(std::move(foreground), [&] {
-    // The box's region, weighed by its own data term (the first iteration's): the last one
-    // may come from an F the refinement emptied.
-    labels = clicks.constrain(box_foreground);
-    computeTerms(labels);
     NodeMask region = component_filter.active()
                           ? component_filter.apply(box_foreground, data, colour)
                           : box_foreground;

@@ -14,10 +14,11 @@ namespace grabcut3d {
 
 /// The box as a constraint on the refinement: the user framed the object, so its projection
 /// spans the box region (the tightness prior of Lempitsky et al., ICCV 2009). The span of some
-/// labels is the smallest, over the boxes and the two image axes, of their projected extent
-/// (boxExtent of box_edge_prior.h) over that of the box's F, the nodes inside every frustum:
-/// 1 when the labels reach as far as F in every box. (With one box F fills its rectangle; with
-/// several, a wide second box sees F, the frusta's intersection, as a small part of itself.)
+/// labels in a box is the smaller, over the two image axes, of their projected extent
+/// (boxExtent of box_edge_prior.h) over that of the box's F, the nodes inside every frustum
+/// (with one box F fills its rectangle; with several, a wide second box sees F, the frusta's
+/// intersection, as a small part of itself). Their span is the largest over the boxes: a box
+/// drawn loosely in one view says little, and a collapsed or empty object spans none.
 /// Not in Meyer and Do's paper. Two rules:
 /// - an iteration whose object spans less than `collapse_ratio` times the previous labels' span
 ///   shrank the object to a sliver of itself: it is refused, and the refinement stops with the
