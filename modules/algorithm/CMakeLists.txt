@@ -6,6 +6,7 @@ grabcut3d_add_module(algorithm
     # graph: the face-adjacency graph, flat meshes and the face-graph builder, geodesics
     src/surface_graph.cpp
     src/mesh_graph.cpp
+    src/grid_face_graph.cpp
     src/geodesic.cpp
     # energy: parameters, the normal filter, edge weights, data term, colour
     src/parameters.cpp
