@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <unordered_map>
 
 #include <pcl/common/io.h>
 #include <boost/program_options.hpp>
@@ -22,12 +23,9 @@
 #include "grabcut3d/cloud/cloud_io.h"
 #include "grabcut3d/cloud/frame_camera.h"
 #include "grabcut3d/cloud/oni_recording.h"
-#include "grabcut3d/cloud/organized_mesh.h"
-#include "grabcut3d/evaluation/label_transfer.h"
+#include "grabcut3d/cloud/organized_frame.h"
 #include "grabcut3d/evaluation/prompt_protocol.h"
 #include "grabcut3d/io/mesh_io.h"
-#include "grabcut3d/mesh/grabcut3d_mesh.h"
-#include "grabcut3d/mesh/mesh_conversion.h"
 #include "parameter_options.h"
 
 namespace grabcut3d::cli {
@@ -108,27 +106,45 @@ struct FrameResult {
   std::vector<Eigen::Vector3d> object_points;
 };
 
+/// The object's faces as a mesh of their own, with every field of the frame's points: what
+/// extractFaces gives of the whole frame's organizedPolygonMesh (vertices numbered in the order
+/// the faces first use them).
+pcl::PolygonMesh objectMesh(const Frame& frame, const std::vector<std::int32_t>& triangles) {
+  std::unordered_map<std::int32_t, std::uint32_t> index_of;
+  Frame vertices;
+  vertices.header = frame.header;
+  pcl::PolygonMesh object;
+  object.header = frame.header;
+  object.polygons.resize(triangles.size() / 3);
+  for (std::size_t k = 0; k < triangles.size(); ++k) {
+    const auto [at, added] = index_of.try_emplace(triangles[k], std::uint32_t(vertices.size()));
+    if (added) vertices.push_back(frame[triangles[k]]);
+    object.polygons[k / 3].vertices.push_back(at->second);
+  }
+  vertices.width = std::uint32_t(vertices.size());
+  vertices.height = 1;
+  pcl::toPCLPointCloud2(vertices, object.cloud);
+  return object;
+}
+
+/// One frame through the organized-frame path (organized_frame.h: the labels of the whole-frame
+/// mesh and GrabCut3DMesh, from the box's pixels); `read_seconds` is the time the frame took to
+/// arrive. The report gives the stages' seconds: read, mesh, graph, cut, write.
 FrameResult processFrame(std::size_t index, const std::string& file, const Frame::Ptr& frame,
-                         const BoxPrompt& box, const Parameters& parameters, bool lost_is_error,
-                         const std::string& folder) {
+                         const BoxPrompt& box, OrganizedFrameSegmenter& segmenter,
+                         bool lost_is_error, const std::string& folder, double read_seconds) {
   Stopwatch watch;
-  auto mesh = std::make_shared<pcl::PolygonMesh>();
+  const OrganizedFrameResult* found = nullptr;
   try {
-    *mesh = organizedPolygonMesh(*frame);
+    found = &segmenter.segment(*frame, box);
   } catch (const Error& error) {
     throw Error(file + ": " + error.what());
   }
-  GrabCut3DMesh grabcut;
-  grabcut.setInputMesh(mesh);
-  grabcut.setBoxes({box});
-  grabcut.setParameters(parameters);
-  pcl::PointIndices object_faces;
-  grabcut.segment(object_faces);
-  const SegmentationResult& result = grabcut.getResult();
-  if (result.initial_foreground == 0 && lost_is_error)
+  const OrganizedFrameResult& result = *found;
+  const SegmentationResult& segmentation = result.segmentation;
+  if (segmentation.initial_foreground == 0 && lost_is_error)
     throw Error(file + ": no surface of the frame lies inside the box " + rectText(box.rect));
-  const std::vector<std::uint8_t> object =
-      vertexMaskFromFaces(meshArraysFromPolygonMesh(*mesh), result.labels);
+  const std::vector<std::uint8_t>& object = result.mask;
   pcl::Indices object_indices;
   FrameResult out;
   std::int64_t valid_points = 0;
@@ -141,27 +157,43 @@ FrameResult processFrame(std::size_t index, const std::string& file, const Frame
   const double seconds = watch.lap();
 
   const std::string stem = folder + "/frame_" + std::to_string(index);
-  saveMeshPLY(stem + ".object.ply", extractFaces(*mesh, result.labels));
+  saveMeshPLY(stem + ".object.ply", objectMesh(*frame, result.object_triangles));
   Frame object_cloud;
   pcl::copyPointCloud(*frame, object_indices, object_cloud);
   savePCD(stem + ".object.pcd", object_cloud);
   writeLabels(stem + ".labels.txt", object);
   writeFrameImage(stem + ".png", *frame, object, box.rect);
+  const double write_seconds = watch.lap();
 
-  out.report = {{"frame", index},
-                {"file", file},
-                {"width", frame->width},
-                {"height", frame->height},
-                {"rect", {box.rect.u_min, box.rect.v_min, box.rect.u_max, box.rect.v_max}},
-                {"points", valid_points},
-                {"faces", mesh->polygons.size()},
-                {"faces_in_box", result.initial_foreground},
-                {"object_faces", result.object_nodes},
-                {"object_points", object_indices.size()},
-                {"iterations", result.iterations},
-                {"fallback", result.fallback},
-                {"lost", object_indices.empty()},
-                {"seconds", seconds}};
+  auto stage = [&](const char* name) {
+    double total = 0.0;
+    for (const auto& [stage_name, stage_seconds] : result.timings)
+      if (stage_name == name) total += stage_seconds;
+    return total;
+  };
+  nlohmann::json timings = {{"read", read_seconds},    {"mesh", stage("mesh") + stage("region")},
+                            {"graph", stage("graph")}, {"cut", stage("cut")},
+                            {"mask", stage("mask")},   {"write", write_seconds}};
+  out.report = {
+      {"frame", index},
+      {"file", file},
+      {"width", frame->width},
+      {"height", frame->height},
+      {"rect", {box.rect.u_min, box.rect.v_min, box.rect.u_max, box.rect.v_max}},
+      {"points", valid_points},
+      {"window",
+       {result.window.u_begin, result.window.v_begin, result.window.u_end, result.window.v_end}},
+      {"whole_frame", result.whole_frame},
+      {"window_faces", result.window_faces},
+      {"region_faces", result.region_faces},
+      {"faces_in_box", segmentation.initial_foreground},
+      {"object_faces", segmentation.object_nodes},
+      {"object_points", object_indices.size()},
+      {"iterations", segmentation.iterations},
+      {"fallback", segmentation.fallback},
+      {"lost", object_indices.empty()},
+      {"seconds", seconds},
+      {"timings", timings}};
   return out;
 }
 
@@ -184,7 +216,10 @@ int runCapture(const std::vector<std::string>& arguments) {
       "Kinect-class default (fx = fy = 525 at 640 x 480). For each frame N:\n"
       "DIR/frame_N.object.ply (the object's faces), DIR/frame_N.object.pcd (its points),\n"
       "DIR/frame_N.labels.txt (one 0/1 line per pixel, row-major, 1 = object) and\n"
-      "DIR/frame_N.png (the colour image, object in orange, box in cyan); DIR/report.json.\n"
+      "DIR/frame_N.png (the colour image, object in orange, box in cyan); DIR/report.json\n"
+      "(per frame: counts and the seconds of each stage: read, mesh, graph, cut, write).\n"
+      "Only the box's pixels and a margin are meshed (organized_frame.h): the labels are\n"
+      "those of the whole frame's mesh.\n"
       "--all follows the object: each frame's box is the previous object's projection enlarged\n"
       "by 15% per side.\n\noptions");
   options.add_options()("help,h", "show this help")(
@@ -214,17 +249,21 @@ int runCapture(const std::vector<std::string>& arguments) {
   std::cout << std::fixed << std::setprecision(3);
   BoxPrompt box;
   std::size_t processed = 0;
+  // One segmenter for the whole capture: its buffers are reused from frame to frame.
+  OrganizedFrameSegmenter segmenter;
+  segmenter.setParameters(parameters);
   // One frame: the first one's box is checked before the output folder is created, so a bad
   // box writes nothing; later ones follow the object.
   auto process = [&](std::size_t index, const std::string& name, const Frame::Ptr& frame,
-                     const PinholeCamera& camera) {
+                     const PinholeCamera& camera, double read_seconds) {
     box = frameBox(name, camera, processed == 0 ? rect : box.rect);
     if (processed == 0) {
       std::error_code error;
       fs::create_directories(folder, error);
       if (!fs::is_directory(folder)) throw Error(folder + ": cannot create the output folder");
     }
-    FrameResult result = processFrame(index, name, frame, box, parameters, processed == 0, folder);
+    FrameResult result =
+        processFrame(index, name, frame, box, segmenter, processed == 0, folder, read_seconds);
     ++processed;
     std::cout << "frame " << index << " (" << name << "): object "
               << result.report["object_points"].get<std::int64_t>() << " points, "
@@ -238,11 +277,15 @@ int runCapture(const std::vector<std::string>& arguments) {
   };
 
   if (const auto source = openNI2Source(input)) {
-    // A recording or a live device, frame by frame as OpenNI2 delivers them.
+    // A recording or a live device, frame by frame as OpenNI2 delivers them. A frame's read
+    // time: from the end of the previous frame's work (or the start) to its copy here.
+    Stopwatch since_last;
     playOpenNI2(*source, [&](std::size_t index, const Frame& cloud, const PinholeCamera& camera) {
       if (!all && index < std::size_t(frame_number)) return true;
-      process(index, input + " frame " + std::to_string(index), std::make_shared<Frame>(cloud),
-              camera);
+      auto frame = std::make_shared<Frame>(cloud);
+      const double read_seconds = since_last.lap();
+      process(index, input + " frame " + std::to_string(index), frame, camera, read_seconds);
+      since_last.lap();
       return all;
     });
     if (processed == 0)
@@ -256,9 +299,12 @@ int runCapture(const std::vector<std::string>& arguments) {
     const std::size_t begin = all ? 0 : std::size_t(frame_number);
     const std::size_t end = all ? files.size() : begin + 1;
     for (std::size_t index = begin; index < end; ++index) {
+      Stopwatch read;
       auto frame = std::make_shared<Frame>(loadOrganizedPCD(files[index]));
+      const double read_seconds = read.lap();
       // PCD frames carry no calibration: the Kinect-class default.
-      process(index, files[index], frame, kinectCamera(int(frame->width), int(frame->height)));
+      process(index, files[index], frame, kinectCamera(int(frame->width), int(frame->height)),
+              read_seconds);
     }
   }
   std::cout << "outputs written to " << folder << "\n";

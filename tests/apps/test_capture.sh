@@ -47,6 +47,13 @@ generated)
   done
   [ "$(grep -c '"object_points"' "$work/all/report.json")" -eq 5 ] || fail "report.json: not 5 frames"
   grep -q '"seconds"' "$work/all/report.json" || fail "report.json has no seconds"
+  # Every frame's stage timings: read, mesh, graph, cut, write.
+  for stage in read mesh graph cut write; do
+    [ "$(grep -c "\"$stage\": " "$work/all/report.json")" -eq 5 ] ||
+      fail "report.json: not 5 frames with a $stage timing"
+  done
+  grep -q '"whole_frame": false' "$work/all/report.json" ||
+    fail "report.json: the PCD frames were meshed whole (their camera is the frame's)"
   # The box follows: frame 4's box is not frame 0's.
   first=$(tr -d ' \n' < "$work/all/report.json" | grep -o '"rect":\[[^]]*\]' | sed -n 2p)
   last=$(tr -d ' \n' < "$work/all/report.json" | grep -o '"rect":\[[^]]*\]' | sed -n 6p)
