@@ -4,8 +4,10 @@
 // frame's, and with a validity mask; buffers reused across frames; bad rectangles refused.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <limits>
 #include <map>
 
@@ -14,6 +16,7 @@
 #include <pcl/io/pcd_io.h>
 
 #include "grabcut3d/algorithm/error.h"
+#include "grabcut3d/algorithm/mesh_graph.h"
 #include "grabcut3d/algorithm/stopwatch.h"
 #include "grabcut3d/cloud/frame_camera.h"
 #include "grabcut3d/cloud/organized_frame.h"
@@ -57,7 +60,35 @@ class WholeFramePath {
   GrabCut3DMesh grabcut_;
 };
 
+/// The eval's path (apps/eval: suite_osd.cpp's scene, method_grabcut3d.cpp before the
+/// organized-frame path): the whole frame's face graph, masked, and GrabCutSolver on all of it.
+class WholeGraphPath {
+ public:
+  WholeGraphPath(const Frame& frame, const std::vector<std::uint8_t>& valid)
+      : mesh_(organizedMeshArrays(frame, valid)),
+        graph_(std::make_shared<const SurfaceGraph>(buildFaceGraph(mesh_))) {}
+  void setParameters(const Parameters& parameters) { parameters_ = parameters; }
+  void segment(const BoxPrompt& box, std::vector<std::int32_t>& triangles,
+               std::vector<std::uint8_t>& mask) {
+    result_ = GrabCutSolver(graph_, parameters_).segment(Prompt::ofBoxes({box}));
+    triangles.clear();
+    for (std::int32_t f = 0; f < mesh_.numFaces(); ++f)
+      if (result_.labels[f])
+        for (std::int64_t k = mesh_.face_offsets[f]; k < mesh_.face_offsets[f + 1]; ++k)
+          triangles.push_back(mesh_.face_vertices[k]);
+    mask = vertexMaskFromFaces(mesh_, result_.labels);
+  }
+  const SegmentationResult& result() const { return result_; }
+
+ private:
+  MeshArrays mesh_;
+  std::shared_ptr<const SurfaceGraph> graph_;
+  Parameters parameters_;
+  SegmentationResult result_;
+};
+
 /// Compares the two paths on one box; returns the object's pixel count.
+template <typename WholeFramePath>
 std::int64_t expectSameLabels(WholeFramePath& whole, OrganizedFrameSegmenter& frames,
                               const Frame& frame, const BoxPrompt& box,
                               const std::vector<std::uint8_t>& valid, const std::string& what) {
@@ -81,6 +112,7 @@ struct OsdFrame {
   Frame frame;
   std::vector<std::uint8_t> valid;  // finite and labelled, the suite's mask
   std::vector<BoxPrompt> boxes;     // one per object
+  std::vector<BoxPrompt> depth;     // the same limited to the object's depth range + 15%
 };
 
 OsdFrame loadOsdFrame(const std::string& path) {
@@ -91,7 +123,8 @@ OsdFrame loadOsdFrame(const std::string& path) {
   pcl::copyPointCloud(labelled, osd.frame);
   const std::size_t n = labelled.size();
   osd.valid.assign(n, 0);
-  std::map<int, std::array<int, 4>> extent;  // object -> u_min, v_min, u_max, v_max
+  std::map<int, std::array<int, 4>> extent;        // object -> u_min, v_min, u_max, v_max
+  std::map<int, std::pair<double, double>> depth;  // object -> z_min, z_max
   for (std::size_t i = 0; i < n; ++i) {
     const auto& p = labelled[i];
     osd.valid[i] = std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && p.label != 0;
@@ -100,6 +133,8 @@ OsdFrame loadOsdFrame(const std::string& path) {
     auto [at, added] = extent.try_emplace(int(p.label / 10) - 1, std::array<int, 4>{u, v, u, v});
     auto& e = at->second;
     e = {std::min(e[0], u), std::min(e[1], v), std::max(e[2], u), std::max(e[3], v)};
+    auto [z, first] = depth.try_emplace(int(p.label / 10) - 1, p.z, p.z);
+    z->second = {std::min(z->second.first, double(p.z)), std::max(z->second.second, double(p.z))};
   }
   for (const auto& [object, e] : extent) {
     BoxPrompt box;
@@ -108,6 +143,10 @@ OsdFrame loadOsdFrame(const std::string& path) {
     box.rect = {std::max(0.0, e[0] - 0.15 * w), std::max(0.0, e[1] - 0.15 * h),
                 std::min(639.0, e[2] + 0.15 * w), std::min(479.0, e[3] + 0.15 * h)};
     osd.boxes.push_back(box);
+    const auto [z_min, z_max] = depth.at(object);
+    box.depth = std::make_pair(std::max(0.0, z_min - 0.15 * (z_max - z_min)),
+                               z_max + 0.15 * (z_max - z_min));
+    osd.depth.push_back(box);
   }
   return osd;
 }
@@ -122,15 +161,20 @@ std::vector<std::string> osdFiles() {
   return files;
 }
 
-TEST(OrganizedFrame, EqualsTheWholeFramePathOnEveryOsdObject) {
+// Every OSD frame with ground truth, in three shards (frames k, k + 3, ...) so that each ctest
+// case stays near 20 s.
+constexpr int kOsdShards = 3;
+class OrganizedFrameOsd : public ::testing::TestWithParam<int> {};
+
+TEST_P(OrganizedFrameOsd, EqualsTheWholeFramePathOnEveryObject) {
   const std::vector<std::string> files = osdFiles();
   if (files.empty())
     GTEST_SKIP() << GRABCUT3D_SHARED_DATASETS
                  << "/osd is absent: the OSD Kinect frames are not available here";
   OrganizedFrameSegmenter frames;  // one for every frame: its buffers are reused
   std::int64_t objects = 0, frames_with_objects = 0, object_pixels = 0;
-  for (const std::string& file : files) {
-    const OsdFrame osd = loadOsdFrame(file);
+  for (std::size_t f = std::size_t(GetParam()); f < files.size(); f += kOsdShards) {
+    const OsdFrame osd = loadOsdFrame(files[f]);
     if (osd.boxes.empty()) continue;
     ++frames_with_objects;
     WholeFramePath whole(osd.frame);  // capture's path: no mask
@@ -141,28 +185,35 @@ TEST(OrganizedFrame, EqualsTheWholeFramePathOnEveryOsdObject) {
       ++objects;
     }
   }
-  std::cout << "OSD: " << objects << " objects of " << frames_with_objects
-            << " frames, labels equal to the whole-frame path (" << object_pixels
-            << " object pixels)\n";
-  EXPECT_GT(objects, 100);
+  std::cout << "OSD shard " << GetParam() << ": " << objects << " objects of "
+            << frames_with_objects << " frames, labels equal to the whole-frame path ("
+            << object_pixels << " object pixels)\n";
+  EXPECT_GT(objects, 30);
+  EXPECT_GT(object_pixels, 30000);
 }
 
-TEST(OrganizedFrame, EqualsTheWholeFramePathWithTheOsdSuitesMask) {
-  // The eval's scenes mask out unlabelled pixels: a sample of the frames, every object.
+INSTANTIATE_TEST_SUITE_P(Shards, OrganizedFrameOsd, ::testing::Range(0, kOsdShards));
+
+TEST(OrganizedFrame, EqualsTheEvalsWholeGraphPathWithItsMaskAndDepthBoxes) {
+  // The eval's scenes mask out unlabelled pixels and cut the whole graph: a sample of the
+  // frames, every object, its box and its box limited in depth.
   const std::vector<std::string> files = osdFiles();
   if (files.empty())
     GTEST_SKIP() << GRABCUT3D_SHARED_DATASETS
                  << "/osd is absent: the OSD Kinect frames are not available here";
   OrganizedFrameSegmenter frames;
   int objects = 0;
-  for (std::size_t f = 0; f < files.size(); f += 6) {
+  for (std::size_t f = 0; f < files.size(); f += 12) {
     const OsdFrame osd = loadOsdFrame(files[f]);
-    WholeFramePath whole(osd.frame, osd.valid);
-    for (std::size_t k = 0; k < osd.boxes.size(); ++k, ++objects)
+    WholeGraphPath whole(osd.frame, osd.valid);
+    for (std::size_t k = 0; k < osd.boxes.size(); ++k, ++objects) {
       expectSameLabels(whole, frames, osd.frame, osd.boxes[k], osd.valid,
                        osd.name + " (masked) object " + std::to_string(k + 1));
+      expectSameLabels(whole, frames, osd.frame, osd.depth[k], osd.valid,
+                       osd.name + " (masked, depth) object " + std::to_string(k + 1));
+    }
   }
-  EXPECT_GT(objects, 10);
+  EXPECT_GE(objects, 8);
 }
 
 /// A generated scene seen by object 1's box camera, as a Kinect records it.
@@ -217,6 +268,26 @@ TEST(OrganizedFrame, AFrameNotInTheCamerasCoordinatesIsMeshedWhole) {
   expectSameLabels(whole, frames, frame, box, {}, "another camera");
   EXPECT_TRUE(frames.getResult().whole_frame);
   EXPECT_EQ(frames.getResult().window.width(), 640);
+}
+
+TEST(OrganizedFrame, EqualsTheWholeFramePathOnPclsGrabberFrames) {
+  // PCL's grabber sequence has its principal point half a pixel off the Kinect default that
+  // PCD frames are given: within the window check's tolerance, so only the box is meshed.
+  const std::string folder = std::string(GRABCUT3D_SHARED_DATASETS) + "/pcl/grabber_sequences";
+  if (!std::filesystem::is_directory(folder))
+    GTEST_SKIP() << folder << " is absent: PCL's grabber sequence is not available here";
+  std::vector<std::string> files;
+  for (const auto& entry : std::filesystem::directory_iterator(folder))
+    if (entry.path().extension() == ".pcd") files.push_back(entry.path().string());
+  std::sort(files.begin(), files.end());
+  ASSERT_FALSE(files.empty());
+  Frame frame;
+  ASSERT_EQ(pcl::io::loadPCDFile(files.front(), frame), 0);
+  const BoxPrompt box = pixelBox(kinectCamera(), {360, 170, 515, 325});  // the README's box
+  WholeFramePath whole(frame);
+  OrganizedFrameSegmenter frames;
+  EXPECT_GT(expectSameLabels(whole, frames, frame, box, {}, files.front()), 5000);
+  EXPECT_FALSE(frames.getResult().whole_frame);
 }
 
 TEST(OrganizedFrame, ReusedBuffersGiveTheResultsOfAFreshSegmenter) {

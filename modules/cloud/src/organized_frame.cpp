@@ -19,8 +19,9 @@ namespace grabcut3d {
 namespace {
 
 // A window pixel's point may stray this far (pixels, per axis) from its own pixel under the
-// camera; the window's margin allows for twice as much.
-constexpr double kReprojectionTolerance = 0.25;
+// camera; the window's margin allows for twice as much. Three quarters of a pixel admit a
+// principal point off by half a pixel (PCL's grabber frames against the Kinect default).
+constexpr double kReprojectionTolerance = 0.75;
 
 std::string rectText(const PixelRect& r) {
   std::ostringstream out;

@@ -54,18 +54,26 @@ struct OrganizedFrameResult {
 ///
 /// Since the camera is the sensor's, every point lies on its pixel's ray, and a face whose
 /// centroid lies in the box's frustum has its corners within a pixel of the rectangle. So only
-/// the rectangle and a margin of three pixels (F's quads, their one-ring, and half a pixel for
-/// the check below) are meshed, with OrganizedFastMesh's rule (TRIANGLE_ADAPTIVE_CUT, shadowed
-/// triangles left out, computed as PCL computes it). F is found by the exact frustum test on
-/// those faces, the graph of F and its one-ring is built by index arithmetic
-/// (GridFaceGraphBuilder) and GrabCutSolver cuts it; faces outside are hard background. The
-/// graph is the whole-frame path's region graph bit for bit (same faces, same order, same
-/// geometry), and every normaliser (⟨dΔ⟩, ⟨dθ⟩, ⟨g⟩, the median link length) is taken over F's
-/// links in both, so the labels are equal.
+/// the rectangle and a margin of four to five pixels (F's quads, their one-ring, and twice the
+/// tolerance of the check below) are meshed, with OrganizedFastMesh's rule
+/// (TRIANGLE_ADAPTIVE_CUT, shadowed triangles left out, computed as PCL computes it). F is found
+/// by the exact frustum test (BoxPrompt::contains of each face's centroid) on those faces, the
+/// graph of F and its one-ring is built by index arithmetic (GridFaceGraphBuilder) and
+/// GrabCutSolver cuts it; faces outside are hard background.
 ///
-/// The window's valid points are checked to project within a quarter pixel of their own
-/// pixel; when one does not (the camera is not the frame's), the whole frame is meshed
-/// instead (whole_frame), which assumes nothing. Every buffer (the window's mesh, the side
+/// Why the labels are equal: the graph is GrabCut3DMesh's box-region graph of the whole frame's
+/// mesh bit for bit (the same faces in the same order, the same geometry), and the solver gets
+/// the same prompt. Nothing depends on the rest of the frame: ⟨dΔ⟩ and ⟨dθ⟩ are means over the
+/// links with an end in F, ⟨g⟩ over F's nodes, the median link length over F's links, and a
+/// path from F reaches B first at a ring face. The whole graph's labels are the same
+/// (architecture.md: the box region), which the tests check against the eval's whole-graph
+/// solve too.
+///
+/// The window's valid points are checked to project within three quarters of a pixel of their
+/// own pixel (which admits a principal point off by half a pixel, as in PCL's grabber frames
+/// against the Kinect default); when one does not (the camera is not the frame's), the whole
+/// frame is meshed instead (whole_frame), which assumes nothing. Points outside the window are
+/// not checked: the camera must be the frame's own. Every buffer (the window's mesh, the side
 /// tables, the graph, the mask) is kept from one frame to the next.
 ///
 /// Errors (grabcut3d::Error): a cloud that is not organized or not the camera's size, a mask of
