@@ -7,21 +7,26 @@ add_executable(grabcut3d_bench
   bench.cpp
   baseline.cpp
   flow_compare.cpp
+  frames.cpp
   measure.cpp
   oni_playback.cpp
   ply_load.cpp
   report.cpp
-  scale.cpp)
+  scale.cpp
+  # frames: the eval's LCCP peer (and the box crop it needs), timed as grabcut3d_eval runs it
+  ${PROJECT_SOURCE_DIR}/apps/eval/method_pcl_lccp.cpp
+  ${PROJECT_SOURCE_DIR}/apps/eval/method_grabcut3d.cpp)
 find_package(PCL 1.13 REQUIRED COMPONENTS common io segmentation)
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel ChartsCore ViewsContext2D RenderingContextOpenGL2
   RenderingOpenGL2 RenderingFreeType InteractionStyle)
 target_link_libraries(grabcut3d_bench PRIVATE
-  grabcut3d::core grabcut3d::cloud grabcut3d::synthetic ${PCL_LIBRARIES}
+  grabcut3d::core grabcut3d::cloud grabcut3d::synthetic grabcut3d::evaluation ${PCL_LIBRARIES}
   VTK::CommonCore VTK::CommonDataModel VTK::ChartsCore VTK::ViewsContext2D
   VTK::RenderingContextOpenGL2 VTK::RenderingOpenGL2 VTK::RenderingFreeType
   VTK::InteractionStyle grabcut3d_app_common nlohmann_json::nlohmann_json)
-target_include_directories(grabcut3d_bench PRIVATE ${PCL_INCLUDE_DIRS})
+target_include_directories(grabcut3d_bench PRIVATE ${PCL_INCLUDE_DIRS}
+  ${PROJECT_SOURCE_DIR}/apps/eval)
 target_compile_options(grabcut3d_bench PRIVATE -Wall -Wextra)
 vtk_module_autoinit(TARGETS grabcut3d_bench MODULES
   VTK::RenderingContextOpenGL2 VTK::RenderingOpenGL2 VTK::RenderingFreeType

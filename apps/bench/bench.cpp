@@ -12,6 +12,7 @@
 
 #include "command_line.h"
 #include "commands.h"
+#include "frames.h"
 #include "grabcut3d/algorithm/error.h"
 #include "oni_playback.h"
 #include "ply_load.h"
@@ -115,6 +116,29 @@ int runOniPlayback(const std::vector<std::string>& arguments) {
   return benchOniPlayback(recording, repeat, out) ? 0 : 1;
 }
 
+int runFrames(const std::vector<std::string>& arguments) {
+  std::string folder = "../shared/datasets/osd", out = "bench_out";
+  int repeat = 5, max_frames = 0;
+  po::options_description options(
+      "usage: grabcut3d_bench frames [OSD_DIR] [--repeat N] [--frames N] [--out DIR]\n\nPer "
+      "object on the OSD Kinect frames of OSD_DIR (default ../shared/datasets/osd), the eval's\n"
+      "box: a frame and its box to a pixel mask by segmentOrganizedFrame, by today's whole-frame\n"
+      "path (organizedPolygonMesh + GrabCut3DMesh) and by PCL's LCCP on the box crop, N runs\n"
+      "each, interleaved; medians and ratios from the same run go to DIR/frames.md. Exits 1\n"
+      "if the labels of the first two differ on an object.\n\noptions");
+  options.add_options()("help,h", "show this help")(
+      "data", po::value(&folder)->default_value(folder), "the OSD folder (also positional)")(
+      "repeat", po::value(&repeat)->default_value(repeat), "runs per object and path")(
+      "frames", po::value(&max_frames)->default_value(max_frames),
+      "only the first N frames (0: all)")("out", po::value(&out)->default_value(out),
+                                          "output folder");
+  po::positional_options_description positional;
+  positional.add("data", 1);
+  if (!apps::parseArguments(options, arguments, positional)) return 0;
+  if (repeat < 1) throw Error("--repeat must be at least 1");
+  return benchFrames(folder, repeat, max_frames, out) ? 0 : 1;
+}
+
 }  // namespace
 
 }  // namespace grabcut3d::bench
@@ -129,6 +153,8 @@ int main(int argc, char** argv) {
        {"plot", "draw the plot of an existing bench.json", runPlot},
        {"ply-load", "pcl::PLYReader against the direct binary PLY reader", runPlyLoad},
        {"oni-playback", "playOpenNI2 against pcl::io::OpenNI2Grabber on one .oni recording",
-        runOniPlayback}},
+        runOniPlayback},
+       {"frames", "OSD frames: box to labels by segmentOrganizedFrame, today's path and PCL's LCCP",
+        runFrames}},
       argc, argv);
 }
