@@ -256,6 +256,21 @@ TEST(OrganizedFrame, EqualsTheWholeFramePathOnAGeneratedFrameWithAndWithoutColou
   EXPECT_TRUE(frames.getResult().segmentation.colour_active);
 }
 
+TEST(OrganizedFrame, AFiniteBackgroundCostCutsTheWholeFrameAsTheMeshPathDoes) {
+  PixelRect rect;
+  const Frame frame = generatedFrame(rect);
+  const BoxPrompt box = pixelBox(kinectCamera(), rect);
+  Parameters finite;
+  finite.energy.hard_background_cost = 2.0;  // faces outside the box may join the object
+  WholeFramePath whole(frame);
+  whole.setParameters(finite);
+  OrganizedFrameSegmenter frames;
+  frames.setParameters(finite);
+  expectSameLabels(whole, frames, frame, box, {}, "finite K");
+  EXPECT_TRUE(frames.getResult().whole_frame);
+  EXPECT_EQ(frames.getResult().region_faces, frames.getResult().window_faces);
+}
+
 TEST(OrganizedFrame, AFrameNotInTheCamerasCoordinatesIsMeshedWhole) {
   PixelRect rect;
   const Frame frame = generatedFrame(rect);

@@ -182,9 +182,15 @@ const OrganizedFrameResult& OrganizedFrameSegmenter::segment(
     }
     return on_rays;
   };
+  // A finite hard_background_cost lets every face change label: GrabCut3DMesh then cuts the
+  // whole mesh's graph, and so does this (the whole frame, every face a node).
+  const bool every_face = !std::isinf(parameters_.energy.hard_background_cost);
   result.whole_frame = false;
-  result.window = window_of(false);
-  if (!read_window(result.window, true)) {
+  result.window = window_of(every_face);
+  if (every_face) {
+    result.whole_frame = true;
+    read_window(result.window, false);
+  } else if (!read_window(result.window, true)) {
     result.whole_frame = true;
     result.window = window_of(true);
     read_window(result.window, false);
@@ -264,7 +270,7 @@ const OrganizedFrameResult& OrganizedFrameSegmenter::segment(
   for (std::int32_t f = 0; f < num_window_faces; ++f) {
     const int hits =
         b.marks[grid.corner(f, 0)] + b.marks[grid.corner(f, 1)] + b.marks[grid.corner(f, 2)];
-    if (!b.in_f[f] && hits < 2) continue;
+    if (!every_face && !b.in_f[f] && hits < 2) continue;
     region.addFace(grid.face_quad[f], grid.face_kind[f]);
     b.region_of.push_back(f);
     b.foreground.push_back(b.in_f[f]);

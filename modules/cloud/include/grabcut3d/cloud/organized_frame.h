@@ -72,9 +72,10 @@ struct OrganizedFrameResult {
 /// The window's valid points are checked to project within three quarters of a pixel of their
 /// own pixel (which admits a principal point off by half a pixel, as in PCL's grabber frames
 /// against the Kinect default); when one does not (the camera is not the frame's), the whole
-/// frame is meshed instead (whole_frame), which assumes nothing. Points outside the window are
-/// not checked: the camera must be the frame's own. Every buffer (the window's mesh, the side
-/// tables, the graph, the mask) is kept from one frame to the next.
+/// frame is meshed instead (whole_frame), which assumes nothing. So it is, and every face is a
+/// node, with a finite energy.hard_background_cost (GrabCut3DMesh's whole-graph case). Points
+/// outside the window are not checked: the camera must be the frame's own. Every buffer (the
+/// window's mesh, the side tables, the graph, the mask) is kept from one frame to the next.
 ///
 /// Errors (grabcut3d::Error): a cloud that is not organized or not the camera's size, a mask of
 /// the wrong size, an invalid camera or box, a rectangle wholly outside the frame, one holding
