@@ -18,6 +18,7 @@
 #include "grabcut3d/cloud/organized_frame.h"
 #include "grabcut3d/cloud/organized_mesh.h"
 #include "grabcut3d/evaluation/label_transfer.h"
+#include "grabcut3d/evaluation/prompt_protocol.h"
 #include "grabcut3d/mesh/grabcut3d_mesh.h"
 #include "grabcut3d/mesh/mesh_conversion.h"
 #include "methods.h"
@@ -73,12 +74,7 @@ OsdFrame loadFrame(const std::string& path) {
     e = {std::min(e[0], u), std::min(e[1], v), std::max(e[2], u), std::max(e[3], v)};
   }
   for (const auto& [object, e] : extent) {
-    BoxPrompt box;
-    box.camera = kinectCamera(640, 480);
-    const double w = e[2] - e[0] + 1, h = e[3] - e[1] + 1;
-    box.rect = {std::max(0.0, e[0] - 0.15 * w), std::max(0.0, e[1] - 0.15 * h),
-                std::min(639.0, e[2] + 0.15 * w), std::min(479.0, e[3] + 0.15 * h)};
-    osd.boxes.push_back(box);
+    osd.boxes.push_back(boxAroundPixels(kinectCamera(640, 480), e[0], e[1], e[2], e[3], 0.15));
   }
   osd.scene = scene;
   return osd;

@@ -156,6 +156,13 @@ FrameResult processFrame(std::size_t index, const std::string& file, const Frame
   }
   const double seconds = watch.lap();
 
+  // The first frame is segmented before the output folder is made: a box that gives nothing
+  // (or holds no valid pixel) writes nothing.
+  if (lost_is_error) {
+    std::error_code error;
+    fs::create_directories(folder, error);
+    if (!fs::is_directory(folder)) throw Error(folder + ": cannot create the output folder");
+  }
   const std::string stem = folder + "/frame_" + std::to_string(index);
   saveMeshPLY(stem + ".object.ply", objectMesh(*frame, result.object_triangles));
   Frame object_cloud;
@@ -252,16 +259,11 @@ int runCapture(const std::vector<std::string>& arguments) {
   // One segmenter for the whole capture: its buffers are reused from frame to frame.
   OrganizedFrameSegmenter segmenter;
   segmenter.setParameters(parameters);
-  // One frame: the first one's box is checked before the output folder is created, so a bad
-  // box writes nothing; later ones follow the object.
+  // One frame: the first one's box is checked, and the frame segmented, before the output
+  // folder is created, so a bad box writes nothing; later ones follow the object.
   auto process = [&](std::size_t index, const std::string& name, const Frame::Ptr& frame,
                      const PinholeCamera& camera, double read_seconds) {
     box = frameBox(name, camera, processed == 0 ? rect : box.rect);
-    if (processed == 0) {
-      std::error_code error;
-      fs::create_directories(folder, error);
-      if (!fs::is_directory(folder)) throw Error(folder + ": cannot create the output folder");
-    }
     FrameResult result =
         processFrame(index, name, frame, box, segmenter, processed == 0, folder, read_seconds);
     ++processed;

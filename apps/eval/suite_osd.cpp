@@ -75,10 +75,7 @@ std::vector<Case> loadFrame(const std::string& path) {
     BoxPrompt tight;
     tight.camera = sensor;
     tight.rect = {double(u_min), double(v_min), double(u_max), double(v_max)};
-    const double w = u_max - u_min + 1, h = v_max - v_min + 1;
-    BoxPrompt box = tight;
-    box.rect = {std::max(0.0, u_min - 0.15 * w), std::max(0.0, v_min - 0.15 * h),
-                std::min(639.0, u_max + 0.15 * w), std::min(479.0, v_max + 0.15 * h)};
+    BoxPrompt box = boxAroundPixels(sensor, u_min, v_min, u_max, v_max, 0.15);
     c.box = {box};
     c.tight = {tight};
     BoxPrompt depth = box;

@@ -22,6 +22,7 @@
 #include "grabcut3d/cloud/organized_frame.h"
 #include "grabcut3d/cloud/organized_mesh.h"
 #include "grabcut3d/evaluation/label_transfer.h"
+#include "grabcut3d/evaluation/prompt_protocol.h"
 #include "grabcut3d/mesh/grabcut3d_mesh.h"
 #include "grabcut3d/mesh/mesh_conversion.h"
 #include "grabcut3d/synthetic/synthetic_frame.h"
@@ -137,11 +138,7 @@ OsdFrame loadOsdFrame(const std::string& path) {
     z->second = {std::min(z->second.first, double(p.z)), std::max(z->second.second, double(p.z))};
   }
   for (const auto& [object, e] : extent) {
-    BoxPrompt box;
-    box.camera = kinectCamera(640, 480);
-    const double w = e[2] - e[0] + 1, h = e[3] - e[1] + 1;
-    box.rect = {std::max(0.0, e[0] - 0.15 * w), std::max(0.0, e[1] - 0.15 * h),
-                std::min(639.0, e[2] + 0.15 * w), std::min(479.0, e[3] + 0.15 * h)};
+    BoxPrompt box = boxAroundPixels(kinectCamera(640, 480), e[0], e[1], e[2], e[3], 0.15);
     osd.boxes.push_back(box);
     const auto [z_min, z_max] = depth.at(object);
     box.depth = std::make_pair(std::max(0.0, z_min - 0.15 * (z_max - z_min)),

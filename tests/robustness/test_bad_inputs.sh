@@ -330,6 +330,11 @@ check_capture capture_not_organized "list.pcd: not an organized cloud (12 x 1 po
   --input list.pcd --rect 0,0,3,2
 check_capture capture_rect_outside "frame.pcd: the box [10.0, 10.0, 20.0, 20.0] does not fit the frame: rect lies wholly outside the 4 x 3 image" \
   --input frame.pcd --rect 10,10,20,20
+# The same frame with its two right columns without depth: a box over them alone holds no
+# valid pixel.
+sed 's/^0\.0[23] \(.*\)/nan nan nan/' frame.pcd > holes.pcd
+check_capture capture_rect_no_valid_pixel "holes.pcd: organized frame: the rectangle [2.5, 0, 3, 2] holds no valid pixel of the 4 x 3 frame" \
+  --input holes.pcd --rect 2.5,0,3,2
 check_capture capture_rect_malformed "--rect 1,2,3: expected four numbers" --input frame.pcd --rect 1,2,3
 mkdir -p empty_capture
 check_capture capture_empty_folder "empty_capture: no .pcd file in the folder" --input empty_capture \

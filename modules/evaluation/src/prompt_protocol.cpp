@@ -65,6 +65,16 @@ BoxPrompt boxAroundPoints(const PinholeCamera& camera, const std::vector<Eigen::
   return box;
 }
 
+BoxPrompt boxAroundPixels(const PinholeCamera& camera, int u_min, int v_min, int u_max, int v_max,
+                          double margin) {
+  const double w = u_max - u_min + 1, h = v_max - v_min + 1;
+  BoxPrompt box;
+  box.camera = camera;
+  box.rect = clipToImage(
+      {u_min - margin * w, v_min - margin * h, u_max + margin * w, v_max + margin * h}, camera);
+  return box;
+}
+
 BoxPrompt jitterBox(const BoxPrompt& box, double du, double dv, double scale) {
   const PixelRect& r = box.rect;
   const double w = r.u_max - r.u_min, h = r.v_max - r.v_min;
