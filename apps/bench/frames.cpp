@@ -13,6 +13,8 @@
 #include <pcl/io/pcd_io.h>
 
 #include "grabcut3d/algorithm/error.h"
+#include "grabcut3d/algorithm/grid_face_graph.h"
+#include "grabcut3d/algorithm/mesh_graph.h"
 #include "grabcut3d/algorithm/stopwatch.h"
 #include "grabcut3d/cloud/frame_camera.h"
 #include "grabcut3d/cloud/organized_frame.h"
@@ -118,7 +120,9 @@ bool benchFrames(const std::string& folder, int repeat, int max_frames, const st
   const eval::Method lccp = eval::pclLccp(eval::LccpOptions{});
   // One segmenter for the whole run, as a capture keeps it: buffers reused frame to frame.
   OrganizedFrameSegmenter segmenter;
-  std::vector<double> ours, old, peer, old_ratio, peer_ratio;
+  GridFaceGraphBuilder grid_builder;  // reused too, as the segmenter keeps its own
+  SurfaceGraph grid_output;
+  std::vector<double> ours, old, peer, old_ratio, peer_ratio, grid_graph, generic_graph;
   std::map<std::string, std::vector<double>> stages;
   std::int64_t objects = 0, equal = 0, frames_used = 0;
   for (const std::string& file : files) {
@@ -144,6 +148,21 @@ bool benchFrames(const std::string& folder, int repeat, int max_frames, const st
         t_old.push_back(watch.lap());
         const eval::Prediction prediction = lccp(*osd.scene, {box});
         t_peer.push_back(watch.lap());
+      }
+      // The graph of this object's region by index arithmetic and by the generic builder.
+      {
+        const GridMesh region = segmenter.regionMesh();
+        const MeshArrays arrays = toMeshArrays(region);
+        std::vector<double> t_grid, t_generic;
+        for (int r = 0; r < repeat; ++r) {
+          Stopwatch watch;
+          grid_builder.build(region, grid_output);
+          t_grid.push_back(watch.lap());
+          const SurfaceGraph generic = buildFaceGraph(arrays);
+          t_generic.push_back(watch.lap());
+        }
+        grid_graph.push_back(median(t_grid));
+        generic_graph.push_back(median(t_generic));
       }
       ++objects;
       equal += mask_ours == mask_old;
@@ -178,7 +197,9 @@ bool benchFrames(const std::string& folder, int repeat, int max_frames, const st
         << "Labels of ours equal to today's path: " << equal << " of " << objects
         << " objects.\n\nOurs by stage (median over the objects, ms):";
   for (const auto& [stage, seconds] : stages) table << " " << stage << " " << ms(median(seconds));
-  table << ".\n";
+  table << ".\n\nThe graph of F and its ring (median over the objects, ms): "
+        << "GridFaceGraphBuilder " << ms(median(grid_graph)) << " (builder reused), "
+        << "buildFaceGraph of the same faces " << ms(median(generic_graph)) << ".\n";
   std::cout << table.str();
   std::filesystem::create_directories(out);
   std::ofstream(out + "/frames.md") << table.str();

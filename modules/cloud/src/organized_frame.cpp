@@ -70,6 +70,12 @@ struct OrganizedFrameSegmenter::Buffers {
 OrganizedFrameSegmenter::OrganizedFrameSegmenter() : buffers_(std::make_unique<Buffers>()) {}
 OrganizedFrameSegmenter::~OrganizedFrameSegmenter() = default;
 
+GridMesh OrganizedFrameSegmenter::regionMesh() const {
+  GridMesh mesh = buffers_->region;
+  mesh.points = buffers_->window.points;
+  return mesh;
+}
+
 void OrganizedFrameSegmenter::setParameters(const Parameters& parameters) {
   validateParameters(parameters);
   parameters_ = parameters;

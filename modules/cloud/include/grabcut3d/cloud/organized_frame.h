@@ -100,6 +100,9 @@ class OrganizedFrameSegmenter {
                                       const std::vector<std::uint8_t>& valid = {});
 
   const OrganizedFrameResult& getResult() const { return result_; }
+  /// The last frame's graph nodes (F and its ring) as a grid mesh on the window's pixels: a
+  /// copy, for tests and benchmarks (buildFaceGraph(toMeshArrays(...)) gives the same graph).
+  GridMesh regionMesh() const;
 
   /// A frame's points as the segmenter reads them: x, y, z floats at the start of each point of
   /// `stride` bytes; `bgr` (optional) the blue, green, red bytes of point 0, same stride.
