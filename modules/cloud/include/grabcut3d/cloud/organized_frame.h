@@ -54,7 +54,7 @@ struct OrganizedFrameResult {
 ///
 /// Since the camera is the sensor's, every point lies on its pixel's ray, and a face whose
 /// centroid lies in the box's frustum has its corners within a pixel of the rectangle. So only
-/// the rectangle and a margin of four to five pixels (F's quads, their one-ring, and twice the
+/// the rectangle and a margin of about four pixels (F's quads, their one-ring, and twice the
 /// tolerance of the check below) are meshed, with OrganizedFastMesh's rule
 /// (TRIANGLE_ADAPTIVE_CUT, shadowed triangles left out, computed as PCL computes it). F is found
 /// by the exact frustum test (BoxPrompt::contains of each face's centroid) on those faces, the
