@@ -34,7 +34,7 @@ rules=(--variant "occlusion_m4c16: --occlusion-margin 4 --occlusion-continuity 1
   --variant "no_collapse_guard: --collapse-ratio 0"
   --variant "no_fallback: --fallback-span 0"
   --variant "fallback_0.2: --fallback-span 0.2"
-  --variant "fallback_0.3: --fallback-span 0.3"
+  --variant "fallback_0.4: --fallback-span 0.4"
   --variant "fallback_0.5: --fallback-span 0.5")
 ours=grabcut3d,grabcut3d_paper,grabcut3d_one_iteration,grabcut3d_without_visibility,grabcut3d_without_hole_bridge
 ours=$ours,grabcut3d_without_normal_filter,grabcut3d_without_box_edge,grabcut3d_without_filtered_sigma_u
