@@ -3,7 +3,7 @@
 # scripts/build.sh), generates the synthetic scenes, then runs the comparisons, the ablation
 # and the rules per fold (scripts/cross_validate.py), and the corrective clicks into out/.
 # Needs ../shared/datasets (OSD, PSB). Two streams at once (the OSD frames; the generated
-# scenes and PSB), one thread each: about 30 minutes on the 2-core machine; then the overlays
+# scenes and PSB), one thread each: about 25 minutes on the 2-core machine; then the overlays
 # of the cases where ours loses most.
 # GRABCUT3D_EVAL_STREAMS=1 runs them one after the other.
 set -euo pipefail
