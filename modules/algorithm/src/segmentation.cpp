@@ -108,15 +108,12 @@ SegmentationResult GrabCutSolver::segment(const Prompt& prompt) const {
   RefinementGuard guard(graph.positions, box_foreground, prompt.boxes, p.guard);
   DataTerm data;
   ColourTerm colour;
-  const auto computeTerms = [&](const NodeMask& object_region) {
-    data = computeDataTerm(graph, result.weights, object_region, p);
-    clicks.addBackgroundEvidence(graph, result.weights, object_region, data);
-    colour = use_colour ? computeColourTerm(graph, object_region, colour_samples, p) : ColourTerm();
-  };
   NodeMask labels;  // after the loop: the F of the last data term
   while (result.iterations < p.max_iterations) {
     auto data_timing = timer.stage("data_term");
-    computeTerms(foreground);
+    data = computeDataTerm(graph, result.weights, foreground, p);
+    clicks.addBackgroundEvidence(graph, result.weights, foreground, data);
+    colour = use_colour ? computeColourTerm(graph, foreground, colour_samples, p) : ColourTerm();
     result.colour_active = result.colour_active || colour.active();
     network.setCapacities(data, colour, foreground, clicks.perNode());
     network.setWarmStart(data);
