@@ -22,9 +22,9 @@
 #include "grabcut3d/algorithm/stopwatch.h"
 #include "grabcut3d/cloud/cloud_io.h"
 #include "grabcut3d/cloud/frame_camera.h"
+#include "grabcut3d/cloud/object_follower.h"
 #include "grabcut3d/cloud/oni_recording.h"
 #include "grabcut3d/cloud/organized_frame.h"
-#include "grabcut3d/evaluation/prompt_protocol.h"
 #include "grabcut3d/io/mesh_io.h"
 #include "parameter_options.h"
 
@@ -103,7 +103,6 @@ std::vector<std::string> captureFrames(const std::string& input) {
 
 struct FrameResult {
   nlohmann::json report;
-  std::vector<Eigen::Vector3d> object_points;
 };
 
 /// The object's faces as a mesh of their own, with every field of the frame's points: what
@@ -131,16 +130,18 @@ pcl::PolygonMesh objectMesh(const Frame& frame, const std::vector<std::int32_t>&
 /// mesh and GrabCut3DMesh, from the box's pixels); `read_seconds` is the time the frame took to
 /// arrive. The report gives the stages' seconds: read, mesh, graph, cut, write.
 FrameResult processFrame(std::size_t index, const std::string& file, const Frame::Ptr& frame,
-                         const BoxPrompt& box, OrganizedFrameSegmenter& segmenter,
-                         bool lost_is_error, const std::string& folder, double read_seconds) {
+                         const PinholeCamera& camera, ObjectFollower& follower, bool lost_is_error,
+                         const std::string& folder, double read_seconds) {
   Stopwatch watch;
-  const OrganizedFrameResult* found = nullptr;
+  const FollowStep* found = nullptr;
   try {
-    found = &segmenter.segment(*frame, box);
+    found = &follower.next(*frame, camera);
   } catch (const Error& error) {
     throw Error(file + ": " + error.what());
   }
-  const OrganizedFrameResult& result = *found;
+  const FollowStep& step = *found;
+  const BoxPrompt& box = step.box;
+  const OrganizedFrameResult& result = step.cut;
   const SegmentationResult& segmentation = result.segmentation;
   if (segmentation.initial_foreground == 0 && lost_is_error)
     throw Error(file + ": no surface of the frame lies inside the box " + rectText(box.rect));
@@ -152,7 +153,6 @@ FrameResult processFrame(std::size_t index, const std::string& file, const Frame
     valid_points += std::isfinite((*frame)[i].z);
     if (!object[i]) continue;
     object_indices.push_back(pcl::index_t(i));
-    out.object_points.push_back((*frame)[i].getVector3fMap().cast<double>());
   }
   const double seconds = watch.lap();
 
@@ -199,6 +199,8 @@ FrameResult processFrame(std::size_t index, const std::string& file, const Frame
       {"iterations", segmentation.iterations},
       {"fallback", segmentation.fallback},
       {"lost", object_indices.empty()},
+      {"hidden", step.hidden},
+      {"hidden_reason", step.reason},
       {"seconds", seconds},
       {"timings", timings}};
   return out;
@@ -227,14 +229,28 @@ int runCapture(const std::vector<std::string>& arguments) {
       "(per frame: counts and the seconds of each stage: read, mesh, graph, cut, write).\n"
       "Only the box's pixels and a margin are meshed (organized_frame.h): the labels are\n"
       "those of the whole frame's mesh.\n"
-      "--all follows the object: each frame's box is the previous object's projection enlarged\n"
-      "by 15% per side.\n\noptions");
+      "--all follows the object (object_follower.h): each frame's box is the previous object's\n"
+      "pixels enlarged by 15% per side, and only points near the object as last seen are cut;\n"
+      "a frame where nothing near it is found reports the object hidden (an empty object) and\n"
+      "the next frames look for it where it was last seen.\n\noptions");
   options.add_options()("help,h", "show this help")(
       "input", po::value(&input)->required(), "capture: .oni, openni2:[URI], .pcd or a folder")(
       "rect", po::value(&rect_text)->required(), "the box u0,v0,u1,v1 in pixels")(
       "frame", po::value(&frame_number), "the frame to process (default 0)")(
       "all", po::bool_switch(&all), "every frame, following the object")(
       "output", po::value(&folder)->required(), "output folder (created if missing)");
+  FollowParameters follow_parameters;
+  po::options_description follow_options("following (--all; object_follower.h)");
+  follow_options.add_options()(
+      "follow-box-margin", po::value(&follow_parameters.box_margin)->default_value(0.15, "0.15"),
+      "the next box: the object's pixels enlarged by this share of its size per side")(
+      "follow-gate", po::value(&follow_parameters.gate_margin)->default_value(1.0, "1"),
+      "points beyond (1 + this) times the object's radius from its centre are left out")(
+      "follow-min-kept", po::value(&follow_parameters.min_kept)->default_value(0.5, "0.5"),
+      "a cut is the object when this share of its points lie near its last points")(
+      "follow-reach", po::value(&follow_parameters.reach)->default_value(0.25, "0.25"),
+      "near: within this many object radii (voxels of that size)");
+  options.add(follow_options);
   // A capture has no clicks: every parameter but theirs.
   po::options_description parameter_options("parameters (docs/parameters.md)");
   apps::addParameterOptions(parameter_options, parameters, apps::ParameterDefaults::kShown,
@@ -254,28 +270,29 @@ int runCapture(const std::vector<std::string>& arguments) {
                            {"follow", all},
                            {"frames", nlohmann::json::array()}};
   std::cout << std::fixed << std::setprecision(3);
-  BoxPrompt box;
   std::size_t processed = 0;
-  // One segmenter for the whole capture: its buffers are reused from frame to frame.
-  OrganizedFrameSegmenter segmenter;
-  segmenter.setParameters(parameters);
+  // One follower for the whole capture: the object as last seen is the next frame's evidence,
+  // and the segmenter's buffers are reused from frame to frame.
+  ObjectFollower follower(rect, parameters, follow_parameters);
   // One frame: the first one's box is checked, and the frame segmented, before the output
   // folder is created, so a bad box writes nothing; later ones follow the object.
   auto process = [&](std::size_t index, const std::string& name, const Frame::Ptr& frame,
                      const PinholeCamera& camera, double read_seconds) {
-    box = frameBox(name, camera, processed == 0 ? rect : box.rect);
+    if (processed == 0) frameBox(name, camera, rect);
     FrameResult result =
-        processFrame(index, name, frame, box, segmenter, processed == 0, folder, read_seconds);
+        processFrame(index, name, frame, camera, follower, processed == 0, folder, read_seconds);
     ++processed;
+    const auto& box = result.report["rect"];
     std::cout << "frame " << index << " (" << name << "): object "
               << result.report["object_points"].get<std::int64_t>() << " points, "
-              << result.report["seconds"].get<double>() << " s, box " << rectText(box.rect)
-              << (result.object_points.empty() ? " (object lost: the box stays)" : "") << "\n";
+              << result.report["seconds"].get<double>() << " s, box "
+              << rectText({box[0], box[1], box[2], box[3]});
+    if (result.report["hidden"].get<bool>())
+      std::cout << " (hidden: " << result.report["hidden_reason"].get<std::string>()
+                << "; the box stays)";
+    std::cout << "\n";
     report["frames"].push_back(result.report);
     writeTextFileAtomically(folder + "/report.json", report.dump(2) + "\n");
-    // Following: the next box is this object's projection, enlarged by 15% per side.
-    if (!result.object_points.empty())
-      box.rect = boxAroundPoints(box.camera, result.object_points, 0.15).rect;
   };
 
   if (const auto source = openNI2Source(input)) {

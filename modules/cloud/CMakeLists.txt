@@ -11,6 +11,7 @@ grabcut3d_add_module(cloud
     src/grabcut3d_cloud.cpp
     src/oni_recording.cpp
     src/organized_mesh.cpp
+    src/object_follower.cpp
     src/organized_frame.cpp
   PUBLIC_DEPENDS
     grabcut3d::algorithm pcl_common pcl_search pcl_kdtree pcl_features pcl_surface

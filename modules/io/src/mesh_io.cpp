@@ -305,6 +305,15 @@ pcl::PolygonMesh loadMesh(const std::string& path) {
 
 void saveMeshPLY(const std::string& path, const pcl::PolygonMesh& mesh) {
   writeFileAtomically(path, [&](const std::string& temporary) {
+    if (mesh.cloud.width * mesh.cloud.height == 0 && mesh.polygons.empty()) {
+      // PCL refuses an empty cloud; an empty object (nothing found) is still a valid PLY.
+      std::ofstream out(temporary, std::ios::binary);
+      out << "ply\nformat binary_little_endian 1.0\nelement vertex 0\nproperty float x\n"
+             "property float y\nproperty float z\nelement face 0\n"
+             "property list uchar int vertex_indices\nend_header\n";
+      if (!out) throw Error(path + ": the PLY file cannot be written");
+      return;
+    }
     if (pcl::io::savePLYFileBinary(temporary, mesh) < 0) {
       throw Error(path + ": the PLY file cannot be written");
     }

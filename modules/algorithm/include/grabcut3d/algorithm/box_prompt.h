@@ -68,4 +68,20 @@ void validateBoxPrompt(const BoxPrompt& box, std::size_t index = 0);
 std::vector<std::uint8_t> insideAllFrusta(const std::vector<Eigen::Vector3d>& points,
                                           const std::vector<BoxPrompt>& boxes);
 
+/// `rect` clipped to the image of `camera`: [0, width - 1] x [0, height - 1].
+PixelRect clipToImage(PixelRect rect, const PinholeCamera& camera);
+
+/// The bounding rectangle of the pixels of `points` (those in front of the camera) in
+/// `camera`, enlarged by `margin` times its width (left and right) and height (top and
+/// bottom), clipped to the image. Throws grabcut3d::Error when no point is in front.
+BoxPrompt boxAroundPoints(const PinholeCamera& camera, const std::vector<Eigen::Vector3d>& points,
+                          double margin);
+
+/// The box of whole pixels [u_min, u_max] x [v_min, v_max] (an object's pixels in an organized
+/// frame, bounds included) seen by `camera`, enlarged by `margin` times its size in pixels
+/// (u_max - u_min + 1, v_max - v_min + 1) on each side, clipped to the image: the OSD suite's
+/// box around an object's pixels.
+BoxPrompt boxAroundPixels(const PinholeCamera& camera, int u_min, int v_min, int u_max, int v_max,
+                          double margin);
+
 }  // namespace grabcut3d

@@ -114,6 +114,9 @@ class OrganizedFrameSegmenter {
   };
   const OrganizedFrameResult& segment(const FrameView& frame, const BoxPrompt& box,
                                       const std::vector<std::uint8_t>& valid);
+  /// The view of a PCL cloud's points (and colours, when PointT has them).
+  template <typename PointT>
+  static FrameView viewOf(const pcl::PointCloud<PointT>& frame);
 
  private:
   struct Buffers;
@@ -147,6 +150,12 @@ template <typename PointT>
 const OrganizedFrameResult& OrganizedFrameSegmenter::segment(
     const pcl::PointCloud<PointT>& frame, const BoxPrompt& box,
     const std::vector<std::uint8_t>& valid) {
+  return segment(viewOf(frame), box, valid);
+}
+
+template <typename PointT>
+OrganizedFrameSegmenter::FrameView OrganizedFrameSegmenter::viewOf(
+    const pcl::PointCloud<PointT>& frame) {
   FrameView view;
   view.width = static_cast<int>(frame.width);
   view.height = frame.isOrganized() ? static_cast<int>(frame.height) : 0;
@@ -156,7 +165,7 @@ const OrganizedFrameResult& OrganizedFrameSegmenter::segment(
     if constexpr (pcl::traits::has_color_v<PointT>)
       view.bgr = reinterpret_cast<const std::uint8_t*>(&frame[0].b);
   }
-  return segment(view, box, valid);
+  return view;
 }
 
 }  // namespace grabcut3d

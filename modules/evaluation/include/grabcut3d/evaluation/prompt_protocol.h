@@ -16,19 +16,6 @@ namespace grabcut3d {
 PinholeCamera lookAtCamera(const Eigen::Vector3d& eye, const Eigen::Vector3d& target,
                            const Eigen::Vector3d& up);
 
-/// The bounding rectangle of the pixels of `points` (those in front of the camera) in
-/// `camera`, enlarged by `margin` times its width (left and right) and height (top and
-/// bottom), clipped to the image. Throws grabcut3d::Error when no point is in front.
-BoxPrompt boxAroundPoints(const PinholeCamera& camera, const std::vector<Eigen::Vector3d>& points,
-                          double margin);
-
-/// The box of whole pixels [u_min, u_max] x [v_min, v_max] (an object's pixels in an organized
-/// frame, bounds included) seen by `camera`, enlarged by `margin` times its size in pixels
-/// (u_max - u_min + 1, v_max - v_min + 1) on each side, clipped to the image: the OSD suite's
-/// box around an object's pixels.
-BoxPrompt boxAroundPixels(const PinholeCamera& camera, int u_min, int v_min, int u_max, int v_max,
-                          double margin);
-
 /// The box moved by (du, dv) times its width and height and scaled about its centre by
 /// `scale`, clipped to the image.
 BoxPrompt jitterBox(const BoxPrompt& box, double du, double dv, double scale);

@@ -1,0 +1,99 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <pcl/point_cloud.h>
+#include <Eigen/Core>
+
+#include "grabcut3d/algorithm/box_prompt.h"
+#include "grabcut3d/algorithm/parameters.h"
+#include "grabcut3d/cloud/organized_frame.h"
+
+namespace grabcut3d {
+
+/// How ObjectFollower carries an object from one frame to the next.
+///   box_margin    the next box: the object's pixels' bounding rectangle enlarged by this
+///                 fraction of its size on each side
+///   gate_margin   a frame's point can be the object only within (1 + gate_margin) times the
+///                 object's radius (its farthest point from its centroid) of its centroid, as last
+///                 seen; the rest of the frame is left out of the cut (not a point)
+///   min_kept      a cut is the object when at least this fraction of its points lie within
+///                 `reach` of the object's last points; else the object is hidden in this frame
+///   reach         in units of the object's radius
+struct FollowParameters {
+  double box_margin = 0.15;
+  double gate_margin = 1.0;
+  double min_kept = 0.5;
+  double reach = 0.25;
+};
+
+/// What one frame gave.
+///   box       the box the frame was cut with (the first frame's: the user's)
+///   hidden    no part of the object is in view (the cut found nothing near where it was): the
+///             mask is empty and the next frame is tried with the same box and object
+///   reason    why it is hidden, empty when it is not
+///   cut       the frame's cut (its mask and triangles are the object's; both empty when hidden)
+struct FollowStep {
+  BoxPrompt box;
+  bool hidden = false;
+  std::string reason;
+  OrganizedFrameResult cut;
+};
+
+/// Follows one object through the organized frames of a recording, the box of the first frame
+/// given by the user. Each frame is cut by OrganizedFrameSegmenter; the object as last seen is
+/// the evidence for the next frame:
+/// - the box is its pixels' bounding rectangle, enlarged (box_margin);
+/// - points far from it in 3D (gate_margin) are left out of the cut, so a nearer object that
+///   passes in front, or the floor it stands on beyond its reach, cannot take its place;
+/// - a cut whose points are mostly far from the object's last points is not the object
+///   (min_kept, reach): the object is hidden, and is looked for again in the next frames with the
+///   box and points it had when last seen.
+/// Buffers are kept from frame to frame. Errors (grabcut3d::Error): those of
+/// OrganizedFrameSegmenter; the first frame's box must hold a valid pixel.
+class ObjectFollower {
+ public:
+  ObjectFollower(const PixelRect& first_rect, const Parameters& parameters,
+                 const FollowParameters& follow = {});
+  ~ObjectFollower();
+
+  /// The object in the next frame, seen by `camera` (the frame's own).
+  template <typename PointT>
+  const FollowStep& next(const pcl::PointCloud<PointT>& frame, const PinholeCamera& camera);
+  const FollowStep& next(const OrganizedFrameSegmenter::FrameView& frame,
+                         const PinholeCamera& camera);
+
+  /// Frames processed so far.
+  std::size_t frames() const { return frames_; }
+  /// The object's points as last seen (camera coordinates of that frame).
+  const std::vector<Eigen::Vector3f>& objectPoints() const { return object_points_; }
+
+ private:
+  void remember(const OrganizedFrameSegmenter::FrameView& frame, const PinholeCamera& camera);
+
+  struct Evidence;
+  FollowParameters follow_;
+  OrganizedFrameSegmenter segmenter_;
+  PixelRect rect_;
+  std::vector<Eigen::Vector3f> object_points_;
+  Eigen::Vector3f centre_ = Eigen::Vector3f::Zero();
+  float radius_ = 0.0f;  // of the object as last seen
+  float size_ = 0.0f;    // the largest radius seen: the object's own, when it was wholly in view
+  double width_ = 0.0, height_ = 0.0;  // the widest and tallest pixel extents seen, in metres
+  std::unique_ptr<Evidence> evidence_;
+  std::vector<std::uint8_t> gate_;
+  std::size_t frames_ = 0;
+  FollowStep step_;
+};
+
+template <typename PointT>
+const FollowStep& ObjectFollower::next(const pcl::PointCloud<PointT>& frame,
+                                       const PinholeCamera& camera) {
+  return next(OrganizedFrameSegmenter::viewOf(frame), camera);
+}
+
+}  // namespace grabcut3d

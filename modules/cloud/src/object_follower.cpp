@@ -1,0 +1,170 @@
+#include "grabcut3d/cloud/object_follower.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <unordered_set>
+
+#include "grabcut3d/algorithm/error.h"
+#include "grabcut3d/cloud/frame_camera.h"
+
+namespace grabcut3d {
+
+namespace {
+
+Eigen::Vector3f pointOf(const OrganizedFrameSegmenter::FrameView& frame, std::size_t i) {
+  float xyz[3];
+  std::memcpy(xyz, frame.xyz + i * frame.stride, sizeof xyz);
+  return {xyz[0], xyz[1], xyz[2]};
+}
+
+/// The voxels of `cell` metres that hold a point: "near" is within the voxel or one of its 26
+/// neighbours, i.e. within cell (surely) to 2 sqrt(3) cell (at most).
+class VoxelSet {
+ public:
+  void assign(const std::vector<Eigen::Vector3f>& points, float cell) {
+    cell_ = cell;
+    keys_.clear();
+    for (const Eigen::Vector3f& p : points) keys_.insert(key(voxel(p)));
+  }
+  bool near(const Eigen::Vector3f& p) const {
+    const Eigen::Vector3i v = voxel(p);
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz)
+          if (keys_.count(key(v + Eigen::Vector3i(dx, dy, dz)))) return true;
+    return false;
+  }
+
+ private:
+  Eigen::Vector3i voxel(const Eigen::Vector3f& p) const {
+    return (p / cell_).array().floor().cast<int>();
+  }
+  static std::int64_t key(const Eigen::Vector3i& v) {
+    // 21 bits a coordinate: +-1M voxels, far beyond a depth camera's range at any cell size here.
+    auto bits = [](int c) { return std::int64_t(c & 0x1FFFFF); };
+    return bits(v.x()) | (bits(v.y()) << 21) | (bits(v.z()) << 42);
+  }
+  float cell_ = 1.0f;
+  std::unordered_set<std::int64_t> keys_;
+};
+
+}  // namespace
+
+struct ObjectFollower::Evidence {
+  VoxelSet voxels;
+};
+
+ObjectFollower::ObjectFollower(const PixelRect& first_rect, const Parameters& parameters,
+                               const FollowParameters& follow)
+    : follow_(follow), rect_(first_rect), evidence_(std::make_unique<Evidence>()) {
+  if (!(follow.box_margin >= 0.0) || !(follow.gate_margin >= 0.0) ||
+      !(follow.min_kept >= 0.0 && follow.min_kept <= 1.0) || !(follow.reach > 0.0))
+    throw Error(
+        "follow parameters: expected box_margin >= 0, gate_margin >= 0, 0 <= min_kept <= 1 and "
+        "reach > 0");
+  segmenter_.setParameters(parameters);
+}
+
+ObjectFollower::~ObjectFollower() = default;
+
+const FollowStep& ObjectFollower::next(const OrganizedFrameSegmenter::FrameView& frame,
+                                       const PinholeCamera& camera) {
+  FollowStep& step = step_;
+  step.hidden = false;
+  step.reason.clear();
+  step.box = clippedPixelBox(camera, rect_);
+  ++frames_;
+  if (object_points_.empty()) {
+    step.cut = segmenter_.segment(frame, step.box, {});
+    if (std::find(step.cut.mask.begin(), step.cut.mask.end(), 1) != step.cut.mask.end())
+      remember(frame, camera);
+    return step;
+  }
+
+  // The cut among the points that can be the object: first those within the object's reach of
+  // its centre; when that cut is something else (a nearer object within reach that fills the
+  // box better), those near the object's last points alone.
+  const std::size_t n = std::size_t(frame.width) * std::size_t(frame.height);
+  const float gate_radius = float(1.0 + follow_.gate_margin) * size_;
+  const auto within_reach = [&](const Eigen::Vector3f& p) {
+    return (p - centre_).norm() <= gate_radius;
+  };
+  const auto near_last = [&](const Eigen::Vector3f& p) { return evidence_->voxels.near(p); };
+  std::string reason;
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    const PixelRect& r = step.box.rect;
+    gate_.assign(n, 0);
+    std::size_t in_box = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Eigen::Vector3f p = pointOf(frame, i);
+      if (!p.allFinite() || !(attempt == 0 ? within_reach(p) : near_last(p))) continue;
+      gate_[i] = 1;
+      const double u = double(i % std::size_t(frame.width));
+      const double v = double(i / std::size_t(frame.width));
+      in_box += u >= r.u_min && u <= r.u_max && v >= r.v_min && v <= r.v_max;
+    }
+    if (in_box == 0) {
+      reason = "no point in the box lies near the object as last seen";
+      break;
+    }
+    step.cut = segmenter_.segment(frame, step.box, gate_);
+    std::size_t object = 0, kept = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!step.cut.mask[i]) continue;
+      ++object;
+      kept += near_last(pointOf(frame, i));
+    }
+    if (object > 0 && double(kept) >= follow_.min_kept * double(object)) {
+      remember(frame, camera);
+      return step;
+    }
+    reason = object == 0
+                 ? "the cut found no object in the box"
+                 : "the cut lies away from the object as last seen (" + std::to_string(kept) +
+                       " of " + std::to_string(object) + " points near it)";
+  }
+  // Hidden: nothing of the frame is the object; the next frame looks where it was last seen.
+  step.hidden = true;
+  step.reason = reason;
+  step.cut.mask.assign(n, 0);
+  step.cut.object_triangles.clear();
+  step.cut.segmentation.labels.assign(step.cut.segmentation.labels.size(), 0);
+  step.cut.segmentation.object_nodes = 0;
+  return step;
+}
+
+void ObjectFollower::remember(const OrganizedFrameSegmenter::FrameView& frame,
+                              const PinholeCamera& camera) {
+  const std::vector<std::uint8_t>& mask = step_.cut.mask;
+  object_points_.clear();
+  int u_min = std::numeric_limits<int>::max(), v_min = u_min, u_max = -1, v_max = -1;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < mask.size(); ++i) {
+    if (!mask[i]) continue;
+    const Eigen::Vector3f p = pointOf(frame, i);
+    object_points_.push_back(p);
+    sum += p.cast<double>();
+    const int u = int(i % std::size_t(frame.width)), v = int(i / std::size_t(frame.width));
+    u_min = std::min(u_min, u), u_max = std::max(u_max, u);
+    v_min = std::min(v_min, v), v_max = std::max(v_max, v);
+  }
+  centre_ = (sum / double(object_points_.size())).cast<float>();
+  radius_ = 0.0f;
+  for (const Eigen::Vector3f& p : object_points_) radius_ = std::max(radius_, (p - centre_).norm());
+  evidence_->voxels.assign(object_points_, float(follow_.reach) * std::max(radius_, 1e-6f));
+  size_ = std::max(size_, radius_);
+  // The margin is a share of the object's size as known (its widest view, in metres), not only
+  // as visible now: an object coming out from behind another grows faster than its visible part.
+  const double z = std::max(double(centre_.z()), 1e-6);
+  width_ = std::max(width_, (u_max - u_min + 1) * z / camera.fx);
+  height_ = std::max(height_, (v_max - v_min + 1) * z / camera.fy);
+  const double du =
+      follow_.box_margin * std::max(double(u_max - u_min + 1), width_ * camera.fx / z);
+  const double dv =
+      follow_.box_margin * std::max(double(v_max - v_min + 1), height_ * camera.fy / z);
+  rect_ = clipToImage({u_min - du, v_min - dv, u_max + du, v_max + dv}, camera);
+}
+
+}  // namespace grabcut3d
