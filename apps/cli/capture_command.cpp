@@ -211,7 +211,7 @@ FrameResult processFrame(std::size_t index, const std::string& file, const Frame
 int runCapture(const std::vector<std::string>& arguments) {
   std::string input, rect_text, folder;
   int frame_number = 0;
-  bool all = false;
+  bool all = false, real_time = false;
   Parameters parameters;
   po::options_description options(
       "usage: grabcut3d capture --input CAPTURE --rect u0,v0,u1,v1 [--frame N | --all] "
@@ -238,7 +238,10 @@ int runCapture(const std::vector<std::string>& arguments) {
       "rect", po::value(&rect_text)->required(), "the box u0,v0,u1,v1 in pixels")(
       "frame", po::value(&frame_number), "the frame to process (default 0)")(
       "all", po::bool_switch(&all), "every frame, following the object")(
-      "output", po::value(&folder)->required(), "output folder (created if missing)");
+      "real-time", po::bool_switch(&real_time),
+      "play a recording at its own rate, skipping the frames that come while one is processed "
+      "(a live device always is)")("output", po::value(&folder)->required(),
+                                   "output folder (created if missing)");
   FollowParameters follow_parameters;
   po::options_description follow_options("following (--all; object_follower.h)");
   follow_options.add_options()(
@@ -298,15 +301,34 @@ int runCapture(const std::vector<std::string>& arguments) {
   if (const auto source = openNI2Source(input)) {
     // A recording or a live device, frame by frame as OpenNI2 delivers them. A frame's read
     // time: from the end of the previous frame's work (or the start) to its copy here.
-    Stopwatch since_last;
-    playOpenNI2(*source, [&](std::size_t index, const Frame& cloud, const PinholeCamera& camera) {
-      if (!all && index < std::size_t(frame_number)) return true;
-      auto frame = std::make_shared<Frame>(cloud);
-      const double read_seconds = since_last.lap();
-      process(index, input + " frame " + std::to_string(index), frame, camera, read_seconds);
-      since_last.lap();
-      return all;
-    });
+    Stopwatch since_last, since_first;
+    OpenNI2Playback playback;
+    const bool live = input.rfind("openni2:", 0) == 0;
+    playback.real_time = real_time || live;
+    playOpenNI2(
+        *source,
+        [&](std::size_t index, const Frame& cloud, const PinholeCamera& camera) {
+          if (!all && index < std::size_t(frame_number)) return true;
+          auto frame = std::make_shared<Frame>(cloud);
+          const double read_seconds = since_last.lap();
+          if (processed == 0) since_first.lap();
+          process(index, input + " frame " + std::to_string(index), frame, camera, read_seconds);
+          since_last.lap();
+          return all;
+        },
+        &playback);
+    const double seconds = since_first.elapsed();
+    report["playback"] = {{"real_time", playback.real_time},
+                          {"frames_delivered", playback.frames_delivered},
+                          {"frames_processed", processed},
+                          {"frames_skipped", playback.frames_skipped},
+                          {"seconds", seconds},
+                          {"frames_per_second", seconds > 0 ? processed / seconds : 0.0}};
+    if (processed > 0) writeTextFileAtomically(folder + "/report.json", report.dump(2) + "\n");
+    if (playback.real_time && processed > 0)
+      std::cout << processed << " of " << playback.frames_delivered << " frames processed ("
+                << playback.frames_skipped << " skipped), "
+                << report["playback"]["frames_per_second"].get<double>() << " frames a second\n";
     if (processed == 0)
       throw Error("--frame " + std::to_string(frame_number) + ": " + input +
                   " has fewer frames (numbered from 0)");

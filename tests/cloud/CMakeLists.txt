@@ -3,6 +3,7 @@ grabcut3d_add_test(test_cloud
     test_cloud_graph.cpp
     test_frame_pairing.cpp
     test_grabcut3d_cloud.cpp
+    test_object_follower.cpp
     test_oni_recording.cpp
     test_organized_frame.cpp
     test_organized_frames.cpp

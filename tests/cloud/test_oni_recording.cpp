@@ -2,9 +2,11 @@
 // driver (playOpenNI2) as the organized clouds they came from, every time and to the frame a
 // caller stops at; a live source without a device is a clear error.
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -104,6 +106,46 @@ TEST(OniRecording, PlaysTheSameFramesEveryTimeAndStopsWhereTheCallerStops) {
   }
   // Consecutive frames differ (the camera turns), so equal sums are the same frame.
   EXPECT_NE(depth_sums[0], depth_sums[1]);
+}
+
+// In real time a frame that comes while the caller works on another is skipped: a caller that
+// takes 200 ms a frame (six frame periods at 30 fps) sees frame 0, then frames at least five
+// apart; every frame is delivered and counted. Only lower bounds on the gaps are asserted, which
+// a loaded machine cannot break (it makes them wider).
+TEST(OniRecording, InRealTimeFramesThatComeDuringWorkAreSkippedAndCounted) {
+  const Recording recording(30);
+  std::vector<std::size_t> seen;
+  OpenNI2Playback playback;
+  playback.real_time = true;
+  playOpenNI2(
+      recording.path,
+      [&](std::size_t k, const pcl::PointCloud<pcl::PointXYZRGBA>& cloud, const PinholeCamera&) {
+        seen.push_back(k);
+        EXPECT_EQ(cloud.header.seq, k);
+        std::this_thread::sleep_for(std::chrono::milliseconds(200));
+        return true;
+      },
+      &playback);
+  ASSERT_FALSE(seen.empty());
+  EXPECT_EQ(seen.front(), 0u);
+  for (std::size_t i = 1; i < seen.size(); ++i) EXPECT_GE(seen[i] - seen[i - 1], 5u);
+  EXPECT_EQ(playback.frames_delivered, 30u);
+  EXPECT_EQ(playback.frames_skipped, 30u - seen.size());
+  EXPECT_LE(seen.size(), 30u / 5 + 1);
+
+  // As fast as taken: every frame, none skipped.
+  OpenNI2Playback every;
+  std::size_t handed = 0;
+  playOpenNI2(
+      recording.path,
+      [&](std::size_t k, const pcl::PointCloud<pcl::PointXYZRGBA>&, const PinholeCamera&) {
+        EXPECT_EQ(k, handed++);
+        return true;
+      },
+      &every);
+  EXPECT_EQ(handed, 30u);
+  EXPECT_EQ(every.frames_delivered, 30u);
+  EXPECT_EQ(every.frames_skipped, 0u);
 }
 
 // A depth-only camera's recording: the same points, black, every frame.

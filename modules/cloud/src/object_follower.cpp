@@ -59,11 +59,13 @@ struct ObjectFollower::Evidence {
 ObjectFollower::ObjectFollower(const PixelRect& first_rect, const Parameters& parameters,
                                const FollowParameters& follow)
     : follow_(follow), rect_(first_rect), evidence_(std::make_unique<Evidence>()) {
-  if (!(follow.box_margin >= 0.0) || !(follow.gate_margin >= 0.0) ||
-      !(follow.min_kept >= 0.0 && follow.min_kept <= 1.0) || !(follow.reach > 0.0))
-    throw Error(
-        "follow parameters: expected box_margin >= 0, gate_margin >= 0, 0 <= min_kept <= 1 and "
-        "reach > 0");
+  auto require = [](bool valid, const char* what) {
+    if (!valid) throw Error(std::string("follow parameters: ") + what);
+  };
+  require(follow.box_margin >= 0.0, "box_margin must be >= 0");
+  require(follow.gate_margin >= 0.0, "gate_margin must be >= 0");
+  require(follow.min_kept >= 0.0 && follow.min_kept <= 1.0, "min_kept must lie in [0, 1]");
+  require(follow.reach > 0.0 && std::isfinite(follow.reach), "reach must be > 0 and finite");
   segmenter_.setParameters(parameters);
 }
 
@@ -75,9 +77,9 @@ const FollowStep& ObjectFollower::next(const OrganizedFrameSegmenter::FrameView&
   step.hidden = false;
   step.reason.clear();
   step.box = clippedPixelBox(camera, rect_);
-  ++frames_;
   if (object_points_.empty()) {
     step.cut = segmenter_.segment(frame, step.box, {});
+    ++frames_;
     if (std::find(step.cut.mask.begin(), step.cut.mask.end(), 1) != step.cut.mask.end())
       remember(frame, camera);
     return step;
@@ -117,6 +119,7 @@ const FollowStep& ObjectFollower::next(const OrganizedFrameSegmenter::FrameView&
       kept += near_last(pointOf(frame, i));
     }
     if (object > 0 && double(kept) >= follow_.min_kept * double(object)) {
+      ++frames_;
       remember(frame, camera);
       return step;
     }
@@ -126,6 +129,7 @@ const FollowStep& ObjectFollower::next(const OrganizedFrameSegmenter::FrameView&
                        " of " + std::to_string(object) + " points near it)";
   }
   // Hidden: nothing of the frame is the object; the next frame looks where it was last seen.
+  ++frames_;
   step.hidden = true;
   step.reason = reason;
   step.cut.mask.assign(n, 0);

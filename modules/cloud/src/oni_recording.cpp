@@ -12,6 +12,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <thread>
 
 #include <OpenNI.h>
 #include <pcl/common/io.h>
@@ -300,7 +301,8 @@ Cloud organizedCloud(const std::uint16_t* depth, const std::vector<unsigned char
 /// properties on every pass, and reads of them from other threads (the grabber reads the focal
 /// length for each frame) do not take the lock the writes hold: helgrind shows the races, and a
 /// CI run crashed on the second frame of a recording.
-void playRecording(const std::string& path, const OpenNI2FrameCallback& each) {
+void playRecording(const std::string& path, const OpenNI2FrameCallback& each,
+                   OpenNI2Playback& options) {
   if (openni::OpenNI::initialize() != openni::STATUS_OK)
     throw Error(path + ": OpenNI2 cannot start: " + openniError());
   struct Playback {
@@ -369,11 +371,32 @@ void playRecording(const std::string& path, const OpenNI2FrameCallback& each) {
   int depth_read = 0, colour_read = 0, last_index[2] = {-1, -1};
   std::size_t handed = 0;
   bool wanted = true;
+  // Real time: depth frame k is due at its timestamp after the first frame's, on the clock
+  // started when the first is handed over.
+  const double frame_period = 1.0 / std::max(1, mode.getFps());
+  std::chrono::steady_clock::time_point clock_start;
+  std::uint64_t first_time = 0;
   auto hand = [&](const std::vector<unsigned char>& rgb) {
+    const std::size_t index = options.frames_delivered++;
+    if (options.real_time) {
+      if (index == 0) {
+        clock_start = std::chrono::steady_clock::now();
+        first_time = pending_time;
+      }
+      const double due = 1e-6 * double(pending_time - first_time);
+      const double now =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
+      if (now >= due + frame_period) {
+        ++options.frames_skipped;  // the next frame has come: this one is gone
+        return;
+      }
+      if (now < due) std::this_thread::sleep_for(std::chrono::duration<double>(due - now));
+    }
     Cloud cloud = organizedCloud(pending_depth.data(), rgb, metres_per_unit, camera);
-    cloud.header.seq = std::uint32_t(handed);
+    cloud.header.seq = std::uint32_t(index);
     cloud.header.stamp = pending_time;
-    wanted = each(handed++, cloud, camera);
+    ++handed;
+    wanted = each(index, cloud, camera);
   };
   openni::VideoStream* streams[2] = {&depth, &colour};
   while (wanted && (depth_read < depth_frames || pairing.waiting())) {
@@ -428,14 +451,16 @@ void playRecording(const std::string& path, const OpenNI2FrameCallback& each) {
     }
   }
   if (wanted && pairing.end()) hand(last_colour);
-  if (wanted && handed < std::size_t(depth_frames))
-    std::cerr << path << ": OpenNI2 delivered " << handed << " of " << depth_frames << " frames\n";
+  if (wanted && options.frames_delivered < std::size_t(depth_frames))
+    std::cerr << path << ": OpenNI2 delivered " << options.frames_delivered << " of "
+              << depth_frames << " frames\n";
   if (handed == 0) throw Error(path + ": OpenNI2 delivered no frame");
 }
 
 /// A live device through pcl::io::OpenNI2Grabber: its threads hand the frames over as they
 /// come, at most kAhead waiting, while the caller works on one.
-void playDevice(const std::string& source, const OpenNI2FrameCallback& each) {
+void playDevice(const std::string& source, const OpenNI2FrameCallback& each,
+                OpenNI2Playback& options) {
   const std::string name = source.empty() ? "openni2:" : source;
   // Recordings played earlier in the process stay in OpenNI's device list: only the others are
   // devices.
@@ -526,9 +551,14 @@ void playDevice(const std::string& source, const OpenNI2FrameCallback& each) {
       std::unique_lock<std::mutex> lock(h.mutex);
       if (!h.arrived.wait_for(lock, std::chrono::seconds(30), [&] { return !h.depths.empty(); }))
         break;  // the device has stopped sending
-      const auto first = h.depths.begin();
-      const std::uint32_t id = first->first;
-      depth = first->second;
+      // In real time the newest frame; the older ones are skipped.
+      const auto taken = options.real_time ? std::prev(h.depths.end()) : h.depths.begin();
+      const std::size_t older = std::size_t(std::distance(h.depths.begin(), taken));
+      options.frames_skipped += older;
+      options.frames_delivered += older + 1;
+      frame += older;
+      const std::uint32_t id = taken->first;
+      depth = taken->second;
       if (colour)
         h.arrived.wait_for(lock, std::chrono::seconds(1), [&] { return h.colours.count(id); });
       if (h.colours.count(id)) rgb = std::move(h.colours[id]);
@@ -547,11 +577,16 @@ void playDevice(const std::string& source, const OpenNI2FrameCallback& each) {
 
 }  // namespace
 
-void playOpenNI2(const std::string& source, const OpenNI2FrameCallback& each) {
-  if (!source.empty() && std::filesystem::exists(source)) return playRecording(source, each);
+void playOpenNI2(const std::string& source, const OpenNI2FrameCallback& each,
+                 OpenNI2Playback* playback) {
+  OpenNI2Playback as_fast_as_taken;
+  OpenNI2Playback& options = playback ? *playback : as_fast_as_taken;
+  options.frames_delivered = options.frames_skipped = 0;
+  if (!source.empty() && std::filesystem::exists(source))
+    return playRecording(source, each, options);
   if (source.size() > 4 && source.substr(source.size() - 4) == ".oni")
     requireReadableFile(source);  // a recording that is not there: say so, not "no device"
-  playDevice(source, each);
+  playDevice(source, each, options);
 }
 
 }  // namespace grabcut3d

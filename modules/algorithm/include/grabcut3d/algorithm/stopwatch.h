@@ -14,6 +14,10 @@ class Stopwatch {
     last_ = now;
     return seconds;
   }
+  /// Seconds since construction or the previous lap; the lap goes on.
+  double elapsed() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - last_).count();
+  }
 
  private:
   std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();

@@ -47,9 +47,21 @@ void writeOniRecording(const std::string& path, const std::vector<DepthColourFra
 ///   that arrive while `each` works queued up to 16 deep.
 /// Throws grabcut3d::Error naming the source when it cannot be opened ("no OpenNI2 device is
 /// attached" for a live source without one) or a frame is malformed.
+/// With `real_time`, frames come at the source's own rate and none waits: a recording's depth
+/// frame is due at its timestamp after the first (OpenNI2 still reads it in manual mode, so
+/// that no player thread runs: the races above), and a frame whose successor is due by the
+/// time `each` is ready for it (one frame period later, at the stream's frame rate) is skipped,
+/// as is a live device's frame when a newer one has come. `frame` is then the source's frame
+/// number, with gaps where frames were skipped.
 using OpenNI2FrameCallback =
     std::function<bool(std::size_t frame, const pcl::PointCloud<pcl::PointXYZRGBA>& cloud,
                        const PinholeCamera& camera)>;
-void playOpenNI2(const std::string& source, const OpenNI2FrameCallback& each);
+struct OpenNI2Playback {
+  bool real_time = false;
+  std::size_t frames_delivered = 0;  ///< out: the source's frames (handed over or skipped)
+  std::size_t frames_skipped = 0;    ///< out: of those, the ones not handed over
+};
+void playOpenNI2(const std::string& source, const OpenNI2FrameCallback& each,
+                 OpenNI2Playback* playback = nullptr);
 
 }  // namespace grabcut3d
