@@ -80,6 +80,17 @@ generated)
     echo "frame $n from capture.oni: IoU $value"
     awk -v x="$value" 'BEGIN { exit !(x >= 0.9) }' || fail "capture.oni frame $n: IoU $value < 0.9"
   done
+  # In real time: the recording's frames at its rate, those that came during work skipped and
+  # counted (frame 0 is always processed).
+  run "$cli" capture --input "$frames/capture.oni" --rect "$rect" --all --real-time --output "$work/rt"
+  frame_outputs "$work/rt" 0 307200
+  grep -q "frames processed (" "$work/out.txt" || fail "--real-time printed no rate: $(cat "$work/out.txt")"
+  playback=$(tr -d ' \n' < "$work/rt/report.json" | grep -o '"playback":{[^}]*}')
+  echo "$playback" | grep -q '"frames_delivered":5' || fail "--real-time: not 5 frames delivered: $playback"
+  echo "$playback" | grep -q '"real_time":true' || fail "--real-time: not in real time: $playback"
+  processed=$(ls "$work/rt" | grep -c '\.png$')
+  skipped=$(echo "$playback" | grep -o '"frames_skipped":[0-9]*' | cut -d: -f2)
+  [ $((processed + skipped)) -eq 5 ] || fail "--real-time: $processed written + $skipped skipped != 5"
   run "$cli" capture --input "$frames/capture.oni" --rect "$rect" --frame 3 --output "$work/oni3"
   frame_outputs "$work/oni3" 3 307200
   [ "$(ls "$work/oni3" | grep -c '\.png$')" -eq 1 ] || fail "--frame 3 of capture.oni wrote other frames"
