@@ -21,8 +21,6 @@ import statistics
 import subprocess
 import sys
 
-import numpy as np
-
 
 def run(command):
     result = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
@@ -44,12 +42,15 @@ def follow(cli, frames_folder, rect, out, flags):
     rows = []
     for entry in report["frames"]:
         k = entry["frame"]
-        truth = np.loadtxt(os.path.join(frames_folder, f"frame_{k:03d}.truth.txt"), dtype=int) == 1
-        labels = np.loadtxt(os.path.join(out, f"frame_{k}.labels.txt"), dtype=int) == 1
-        union = int((truth | labels).sum())
-        iou = float((truth & labels).sum()) / union if union else 1.0
-        rows.append({"frame": k, "iou": iou, "truth_pixels": int(truth.sum()),
-                     "object_pixels": int(labels.sum()), "hidden": entry["hidden"],
+        truth = [t == b"1" for t in open(os.path.join(frames_folder, f"frame_{k:03d}.truth.txt"), "rb").read().split()]
+        labels = [t == b"1" for t in open(os.path.join(out, f"frame_{k}.labels.txt"), "rb").read().split()]
+        if len(truth) != len(labels):
+            sys.exit(f"frame {k}: {len(labels)} labels for {len(truth)} truth pixels")
+        both = sum(t and l for t, l in zip(truth, labels))
+        union = sum(t or l for t, l in zip(truth, labels))
+        iou = both / union if union else 1.0
+        rows.append({"frame": k, "iou": iou, "truth_pixels": sum(truth),
+                     "object_pixels": sum(labels), "hidden": entry["hidden"],
                      "seconds": entry["seconds"]})
     return rows
 
@@ -79,14 +80,14 @@ def main():
             rows = follow(args.cli, frames_folder, rect, out, flags)
             ious = [r["iou"] for r in rows]
             all_ious += ious
-            worst = int(np.argmin(ious))
+            worst = min(range(len(ious)), key=ious.__getitem__)
             hidden_truth = sum(r["truth_pixels"] == 0 for r in rows)
             hidden_ours = sum(r["hidden"] for r in rows)
             seconds = statistics.median(r["seconds"] for r in rows)
-            print(f"| {name} | {seed} | {np.mean(ious):.3f} | {ious[worst]:.3f} ({rows[worst]['frame']}) "
+            print(f"| {name} | {seed} | {statistics.mean(ious):.3f} | {ious[worst]:.3f} ({rows[worst]['frame']}) "
                   f"| {sum(i < 0.9 for i in ious)} | {hidden_truth} / {hidden_ours} | {seconds:.3f} |")
             lines += [dict(variant=name, seed=seed, **r) for r in rows]
-        print(f"| {name} | all | {np.mean(all_ious):.3f} | {min(all_ious):.3f} | "
+        print(f"| {name} | all | {statistics.mean(all_ious):.3f} | {min(all_ious):.3f} | "
               f"{sum(i < 0.9 for i in all_ious)} | | |")
     if args.csv:
         with open(args.csv, "w", newline="") as f:
