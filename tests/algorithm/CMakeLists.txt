@@ -5,6 +5,7 @@ grabcut3d_add_test(test_algorithm
   SOURCES
     test_box_edge_prior.cpp
     test_box_prompt.cpp
+    test_cancellation.cpp
     test_click_prompt.cpp
     test_colour_model.cpp
     test_colour_term.cpp

@@ -1,5 +1,7 @@
 // The max-flow solvers beside MaxFlow (BK), checked alike (a typed suite, so that another solver
-// is one more type): IbfsMaxFlow against Boost, brute force and MaxFlow's labels.
+// is one more type): IbfsMaxFlow against Boost, brute force and MaxFlow's labels. Cancellation
+// is checked for both solvers, MaxFlow included.
+#include "grabcut3d/algorithm/cancel_token.h"
 #include "grabcut3d/algorithm/ibfs_max_flow.h"
 #include "grabcut3d/algorithm/max_flow.h"
 
@@ -627,6 +629,44 @@ TYPED_TEST(MaxFlowSolverTest, WarmStartChangesNeitherFlowNorCut) {
   EXPECT_THROW(mf.setWarmStart({0}, {1}), std::invalid_argument);  // one target per node
   EXPECT_THROW(mf.setWarmStart({0}, {5, -1, -1}), std::invalid_argument);
   EXPECT_THROW(mf.setWarmStart({3}, {-1, -1, -1}), std::invalid_argument);
+}
+
+// ---------------------------------------------------------------------------------------------
+
+// Cancellation, for both solvers: a set token stops solve() inside its search (the first poll
+// reads the token) with Cancelled, and leaves no cut to read; with a fresh token the same
+// solver then gives a fresh solver's flow and cut, to the bit. The cancelled solve is a re-solve
+// after new terminal capacities, so MaxFlow must not reuse the trees it left half-grown.
+template <typename Solver>
+class CancelledSolveTest : public ::testing::Test {};
+using AllSolvers = ::testing::Types<MaxFlow, IbfsMaxFlow>;
+TYPED_TEST_SUITE(CancelledSolveTest, AllSolvers);
+
+TYPED_TEST(CancelledSolveTest, ASetTokenStopsTheSolveAndTheNextSolveIsAFreshOne) {
+  Rng rng(1818);
+  for (int trial = 0; trial < 6; ++trial) {
+    Problem p = trial % 2 ? randomProblem(rng, 3000, 2.0, false) : gridProblem(rng, 70, 50, false);
+    TypeParam solver;
+    load(p, solver);
+    solver.solve();
+    for (int v = 0; v < p.n; v += 3) {
+      p.cs[v] = randomCapacity(rng, false);
+      p.ct[v] = randomCapacity(rng, false);
+      solver.setTerminalCapacities(v, p.cs[v], p.ct[v]);
+    }
+    const CancelToken token;
+    token.cancel();
+    solver.setCancelToken(token);
+    SCOPED_TRACE(::testing::Message() << "trial " << trial);
+    EXPECT_THROW(solver.solve(), Cancelled);
+    EXPECT_THROW(solver.isSourceSide(0), std::logic_error);
+
+    solver.setCancelToken(CancelToken());
+    TypeParam fresh;
+    load(p, fresh);
+    EXPECT_EQ(solver.solve(), fresh.solve());
+    EXPECT_EQ(labels(solver), labels(fresh));
+  }
 }
 
 }  // namespace

@@ -11,7 +11,8 @@
 namespace grabcut3d {
 
 DataTerm computeDataTerm(const SurfaceGraph& graph, const EdgeWeights& weights,
-                         const NodeMask& foreground, const Parameters& parameters) {
+                         const NodeMask& foreground, const Parameters& parameters,
+                         const CancelToken& cancel) {
   const std::int32_t n = graph.numNodes();
   if (foreground.size() != static_cast<std::size_t>(n) ||
       weights.distance.size() != graph.neighbors.size()) {
@@ -41,7 +42,9 @@ DataTerm computeDataTerm(const SurfaceGraph& graph, const EdgeWeights& weights,
     term.path_distance[i] = start;
     if (start < kInfinity) queue.emplace(start, i);
   }
+  CancelPoll cancel_poll(cancel);
   while (!queue.empty()) {
+    cancel_poll.poll();
     const auto [distance, i] = queue.top();
     queue.pop();
     if (distance > term.path_distance[i]) continue;  // a stale entry

@@ -117,6 +117,10 @@ double FlowNetwork::solve() {
   return withSolver([](auto& flow) { return flow.solve(); });
 }
 
+void FlowNetwork::setCancelToken(const CancelToken& token) {
+  withSolver([&](auto& flow) { flow.setCancelToken(token); });
+}
+
 NodeMask FlowNetwork::labels() const {
   NodeMask labels(flow_node_.size(), 0);
   withSolver([&](const auto& flow) {

@@ -85,13 +85,14 @@ void IbfsMaxFlow::setTerminalCapacities(int node, Capacity from_source, Capacity
 }
 
 bool IbfsMaxFlow::isSourceSide(int node) const {
-  if (!solved_) throw std::logic_error("IbfsMaxFlow::isSourceSide: solve() has not been called");
+  if (!solved_) throw std::logic_error("IbfsMaxFlow::isSourceSide: no solve() has finished");
   checkNode(node);
   return source_side_[node] != 0;
 }
 
 IbfsMaxFlow::Capacity IbfsMaxFlow::solve() {
   if (!csr_valid_) buildCsr();
+  solved_ = false;  // a cancelled solve leaves no cut to read
   if (initFromScratch(kInf) && run()) {
     flow_ = computeFlow();
   } else {
@@ -160,6 +161,9 @@ bool IbfsMaxFlow::initFromScratch(Capacity infinity_substitute) {
   for (std::size_t a = 0; a < arcs_.size(); ++a) arcs_[a].rcap = sub(arc_cap_[a]);
   for (auto& list : frontier_) list.clear();
   for (auto& list : orphans_) list.clear();
+  // Left filled when a cancelled solve stopped while orphans settled.
+  for (auto& bucket : orphan_buckets_) bucket.clear();
+  processing_ = -1;
   next_.clear();
   pass_ = 0;
   pass_tree_ = -1;
@@ -249,6 +253,7 @@ void IbfsMaxFlow::pushWaves() {
   };
   Capacity excess = finiteExcess();
   for (int wave = 0; wave < kMaxWaves && excess > 0; ++wave) {
+    cancel_poll_.poll();
     ++statistics_.waves;
     wave_distance_.assign(n, -1);
     wave_queue_.clear();
@@ -322,6 +327,7 @@ bool IbfsMaxFlow::run() {
     const int level = top_[t];
     // Index loop: the list is not appended to during its own pass (see adopt()).
     for (std::size_t k = 0; k < frontier_[t].size(); ++k) {
+      cancel_poll_.poll();
       const int p = frontier_[t][k];
       Node& np = nodes_[p];
       if (np.tree != tree || np.label != level || np.scanned == pass_) continue;
@@ -473,6 +479,7 @@ void IbfsMaxFlow::processOrphans() {
       // Index loop: adopt() may append to higher buckets only, but the vector of buckets can
       // grow, so the bucket is looked up each time.
       for (std::size_t k = 0; k < orphan_buckets_[label].size(); ++k) {
+        cancel_poll_.poll();
         const int p = orphan_buckets_[label][k];
         if (nodes_[p].parent == kOrphan && nodes_[p].label == label) adopt(p);
       }

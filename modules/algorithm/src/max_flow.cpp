@@ -104,7 +104,7 @@ void MaxFlow::setTerminalCapacities(int node, Capacity from_source, Capacity to_
 }
 
 bool MaxFlow::isSourceSide(int node) const {
-  if (!solved_) throw std::logic_error("MaxFlow::isSourceSide: solve() has not been called");
+  if (!solved_) throw std::logic_error("MaxFlow::isSourceSide: no solve() has finished");
   checkNode(node);
   return nodes_[node].tree == kSourceTree;
 }
@@ -112,6 +112,9 @@ bool MaxFlow::isSourceSide(int node) const {
 MaxFlow::Capacity MaxFlow::solve() {
   if (!csr_valid_) buildCsr();
   last_solve_reused_ = reuse_ && state_valid_;
+  // Until this solve finishes there is no cut to read, and a cancelled one (Cancelled thrown
+  // from run()) leaves half-grown trees that the next solve must not reuse.
+  state_valid_ = solved_ = false;
   bool finite;
   if (last_solve_reused_) {
     applyTerminalChanges();
@@ -285,6 +288,7 @@ void MaxFlow::applyTerminalChanges() {
 bool MaxFlow::run() {
   processOrphans();  // left over from applyTerminalChanges()
   while (active_head_ != kQueueEnd) {
+    cancel_poll_.poll();
     const int p = active_head_;
     if (nodes_[p].tree != kFree) {
       const int arc = grow(p);
@@ -387,6 +391,7 @@ bool MaxFlow::augment(int arc) {
 void MaxFlow::processOrphans() {
   // Index loop: adopt() appends new orphans while we iterate.
   for (std::size_t k = 0; k < orphans_.size(); ++k) {
+    cancel_poll_.poll();  // one augmentation can orphan millions of nodes
     const int p = orphans_[k];
     // A node queued as orphan may have been re-rooted by applyTerminalChanges() meanwhile.
     if (nodes_[p].parent == kOrphan) adopt(p);

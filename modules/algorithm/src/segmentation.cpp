@@ -63,7 +63,7 @@ SegmentationResult GrabCutSolver::segment(const Prompt& prompt) const {
   const SurfaceGraph& graph = *graph_;
   const Parameters& p = parameters_;
   SegmentationResult result;
-  StageTimer timer(result.timings, &listener_);
+  StageTimer timer(result.timings, &listener_, &cancel_);
   const NodeMask box_foreground = boxForeground(graph, prompt, timer);
   result.initial_foreground = countSet(box_foreground);
   double link_length = 0.0;  // the surface's sampling distance: the unit of discs and bridges
@@ -83,6 +83,7 @@ SegmentationResult GrabCutSolver::segment(const Prompt& prompt) const {
   NodeMask foreground = clicks.constrain(box_foreground);
   auto build_timing = timer.stage("graph_build");
   FlowNetwork network(graph, result.weights, foreground, p.energy, p.max_flow);
+  network.setCancelToken(cancel_);
   const BoxEdgePrior box_edge_prior(graph, result.weights, clicks.withObjectDiscs(box_foreground),
                                     prompt.boxes, p.box_edge, clicks.objectNodes());
   const ComponentFilter component_filter(
@@ -111,7 +112,7 @@ SegmentationResult GrabCutSolver::segment(const Prompt& prompt) const {
   NodeMask labels;  // after the loop: the F of the last data term
   while (result.iterations < p.max_iterations) {
     auto data_timing = timer.stage("data_term");
-    data = computeDataTerm(graph, result.weights, foreground, p);
+    data = computeDataTerm(graph, result.weights, foreground, p, cancel_);
     clicks.addBackgroundEvidence(graph, result.weights, foreground, data);
     colour = use_colour ? computeColourTerm(graph, foreground, colour_samples, p) : ColourTerm();
     result.colour_active = result.colour_active || colour.active();

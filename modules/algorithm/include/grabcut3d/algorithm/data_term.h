@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "grabcut3d/algorithm/cancel_token.h"
 #include "grabcut3d/algorithm/edge_weights.h"
 #include "grabcut3d/algorithm/node_mask.h"
 #include "grabcut3d/algorithm/parameters.h"
@@ -32,8 +33,10 @@ struct DataTerm {
 
 /// Multi-source Dijkstra from B into F: every node of F that touches B starts at the length of
 /// its shortest link into B; paths then run only through F. Ties break by node index, so the
-/// result is deterministic. `foreground` has one entry per node (1 = F).
+/// result is deterministic. `foreground` has one entry per node (1 = F). The search polls
+/// `cancel` and throws Cancelled once it is set.
 DataTerm computeDataTerm(const SurfaceGraph& graph, const EdgeWeights& weights,
-                         const NodeMask& foreground, const Parameters& parameters);
+                         const NodeMask& foreground, const Parameters& parameters,
+                         const CancelToken& cancel = CancelToken());
 
 }  // namespace grabcut3d

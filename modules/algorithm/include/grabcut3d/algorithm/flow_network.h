@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "grabcut3d/algorithm/cancel_token.h"
 #include "grabcut3d/algorithm/colour_term.h"
 #include "grabcut3d/algorithm/data_term.h"
 #include "grabcut3d/algorithm/edge_weights.h"
@@ -56,6 +57,8 @@ class FlowNetwork {
 
   /// The minimum cut's flow value.
   double solve();
+  /// solve() throws Cancelled once the token is set (MaxFlow::setCancelToken).
+  void setCancelToken(const CancelToken& token);
 
   /// Per graph node: 1 on the source side of the last solve.
   NodeMask labels() const;

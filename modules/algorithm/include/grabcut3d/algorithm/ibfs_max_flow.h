@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "grabcut3d/algorithm/cancel_token.h"
 #include "grabcut3d/algorithm/large_page_allocator.h"
 
 namespace grabcut3d {
@@ -96,6 +97,11 @@ class IbfsMaxFlow {
   /// an exact reparametrisation (flow value and cut unchanged). An empty order clears it.
   void setWarmStart(std::vector<int> order, std::vector<int> downhill);
 
+  /// MaxFlow::setCancelToken's cancellation: solve() polls the token in its waves and its
+  /// search and throws Cancelled once it is set; the cut of a cancelled solve cannot be read,
+  /// and the next solve() (from scratch, as always) is unaffected.
+  void setCancelToken(CancelToken token) { cancel_poll_ = CancelPoll(std::move(token)); }
+
   int numNodes() const { return num_nodes_; }
   std::size_t numEdges() const { return edges_.size(); }  ///< undirected edges added
   /// Value returned by the last solve() (0 before).
@@ -169,6 +175,7 @@ class IbfsMaxFlow {
   int pass_tree_ = -1;   // tree being scanned, or -1 between passes
   int pass_ = 0;
   Statistics statistics_;
+  CancelPoll cancel_poll_;
 
   bool csr_valid_ = false;
   bool solved_ = false;

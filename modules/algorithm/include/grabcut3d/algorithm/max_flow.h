@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "grabcut3d/algorithm/cancel_token.h"
 #include "grabcut3d/algorithm/large_page_allocator.h"
 
 namespace grabcut3d {
@@ -87,6 +88,12 @@ class MaxFlow {
   /// before the node it pushes to. An empty order clears the hint.
   void setWarmStart(std::vector<int> order, std::vector<int> downhill);
 
+  /// Cooperative cancellation: solve() polls the token every few thousand steps of its search
+  /// and throws Cancelled once it is set. A cancelled solve leaves no cut to read (isSourceSide
+  /// throws) and nothing to reuse: the next solve() starts from scratch and gives the cut an
+  /// uncancelled solve of the same capacities gives.
+  void setCancelToken(CancelToken token) { cancel_poll_ = CancelPoll(std::move(token)); }
+
   /// Enables (default) or disables reusing the residual graph and trees between solves.
   void setReuse(bool enabled) { reuse_ = enabled; }
   /// True if the last solve() continued from the previous residual graph instead of restarting.
@@ -150,6 +157,7 @@ class MaxFlow {
   int active_head_ = -1;
   int active_tail_ = -1;
   std::int64_t time_ = 0;
+  CancelPoll cancel_poll_;
 
   bool csr_valid_ = false;    // arcs_/nodes_ match edges_
   bool state_valid_ = false;  // residual graph and trees are a finished solve of current caps

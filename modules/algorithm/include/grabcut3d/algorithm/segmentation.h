@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "grabcut3d/algorithm/cancel_token.h"
 #include "grabcut3d/algorithm/colour_term.h"
 #include "grabcut3d/algorithm/data_term.h"
 #include "grabcut3d/algorithm/edge_weights.h"
@@ -68,10 +69,17 @@ class GrabCutSolver {
   /// Hears each stage of segment() as it starts (the names of SegmentationResult::timings).
   void setStageListener(StageListener listener) { listener_ = std::move(listener); }
 
+  /// Lets another thread stop segment(): it checks the token as each stage starts and polls it
+  /// in the data term's search and in max-flow, and throws Cancelled once it is set. The solver
+  /// keeps no state between calls, so the next segment() (with a fresh token) gives the labels
+  /// it would have given had the cancelled call never run.
+  void setCancelToken(CancelToken token) { cancel_ = std::move(token); }
+
  private:
   std::shared_ptr<const SurfaceGraph> graph_;
   Parameters parameters_;
   StageListener listener_;
+  CancelToken cancel_;
 };
 
 /// One-shot form: 3D GrabCut of `graph` prompted by `boxes`.

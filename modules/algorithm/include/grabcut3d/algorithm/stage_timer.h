@@ -6,6 +6,8 @@
 #include <utility>
 #include <vector>
 
+#include "grabcut3d/algorithm/cancel_token.h"
+
 namespace grabcut3d {
 
 /// Seconds spent per stage, in the order the stages first ran.
@@ -18,11 +20,14 @@ using StageListener = std::function<void(const std::string& stage)>;
 /// Times named stages into a StageTimings: `auto timing = timer.stage("max_flow");` adds the
 /// seconds until the end of the scope (or until timing.stop()) to that entry, created on first
 /// use and summed over repeats (the refinement's iterations). A listener, when given and set,
-/// hears each stage's name as it starts.
+/// hears each stage's name as it starts. A cancel token, when given, is checked as each stage
+/// starts (after the listener, which may be the one that cancels): a cancelled token makes
+/// stage() throw Cancelled before the stage does any work.
 class StageTimer {
  public:
-  explicit StageTimer(StageTimings& timings, const StageListener* listener = nullptr)
-      : timings_(timings), listener_(listener) {}
+  explicit StageTimer(StageTimings& timings, const StageListener* listener = nullptr,
+                      const CancelToken* cancel = nullptr)
+      : timings_(timings), listener_(listener), cancel_(cancel) {}
 
   class Scope {
    public:
@@ -48,6 +53,7 @@ class StageTimer {
 
   Scope stage(const std::string& name) {
     if (listener_ && *listener_) (*listener_)(name);
+    if (cancel_) cancel_->throwIfCancelled();
     std::size_t entry = 0;
     while (entry < timings_.size() && timings_[entry].first != name) ++entry;
     if (entry == timings_.size()) timings_.emplace_back(name, 0.0);
@@ -57,6 +63,7 @@ class StageTimer {
  private:
   StageTimings& timings_;
   const StageListener* listener_;
+  const CancelToken* cancel_;
 };
 
 }  // namespace grabcut3d
