@@ -173,6 +173,7 @@ void GrabCut3DMesh::run() {
     graph_reused_ = graph_ != nullptr;
     GrabCutSolver solver(getGraph(), parameters_);
     solver.setStageListener(listener_);
+    solver.setCancelToken(cancel_);
     std::vector<ClickSeed> seeds;
     for (std::size_t c = 0; c < clicks_.size(); ++c)
       seeds.push_back({static_cast<std::int32_t>(clicked_faces_[c]), clicks_[c].object});
@@ -266,6 +267,7 @@ void GrabCut3DMesh::runOnBoxRegion() {
   }
   GrabCutSolver solver(cache.graph, parameters_);
   solver.setStageListener(listener_);
+  solver.setCancelToken(cancel_);
   result_ = solver.segment(Prompt::ofForeground(region.foreground, boxes_, seeds));
   result_.timings.insert(result_.timings.begin(), region_timings.begin(), region_timings.end());
   watch.lap();
@@ -277,6 +279,7 @@ void GrabCut3DMesh::runOnBoxRegion() {
 
 void GrabCut3DMesh::announce(const std::string& stage) const {
   if (listener_) listener_(stage);
+  cancel_.throwIfCancelled();  // a stage boundary, as in StageTimer::stage
 }
 
 void GrabCut3DMesh::segment(pcl::PointIndices& object_faces) {

@@ -9,6 +9,7 @@
 #include <vtkSmartPointer.h>
 
 #include "grabcut3d/algorithm/box_prompt.h"
+#include "grabcut3d/algorithm/cancel_token.h"
 #include "grabcut3d/algorithm/click_prompt.h"
 #include "grabcut3d/algorithm/mesh_graph.h"
 #include "grabcut3d/algorithm/parameters.h"
@@ -100,6 +101,13 @@ class GrabCut3DMesh {
   /// the names of getResult().timings), e.g. to show progress on a big box.
   void setStageListener(StageListener listener) { listener_ = std::move(listener); }
 
+  /// Lets another thread stop segment() (cancel_token.h): the token is checked as each stage
+  /// starts and polled inside the long ones (the data term's search, max-flow), and a set token
+  /// makes segment() throw Cancelled. The object stays usable: the graph it keeps is only ever
+  /// replaced whole, getResult() keeps the last finished result, and the next segment() (with a
+  /// fresh token) gives the labels it would have given had the cancelled call never run.
+  void setCancelToken(CancelToken token) { cancel_ = std::move(token); }
+
   /// Runs the segmentation; `object_faces` gets the indices of the object's faces.
   void segment(pcl::PointIndices& object_faces);
   /// Runs the segmentation; `object` gets the object's faces and the vertices they use (with
@@ -159,6 +167,7 @@ class GrabCut3DMesh {
   RegionCache region_cache_;
   Parameters parameters_;
   StageListener listener_;
+  CancelToken cancel_;
   MeshTopologyReport topology_;
   StageTimings input_timings_;  // ingestion (and a whole graph), reported with the next result
   SegmentationResult result_;
