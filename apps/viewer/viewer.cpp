@@ -1,6 +1,7 @@
 // grabcut3d_viewer: turn a scene around, draw boxes on it, see the object, save it.
 
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include <vtkCamera.h>
+#include <vtkCommand.h>
 #include <vtkInteractorEventRecorder.h>
 #include <vtkNew.h>
 #include <vtkRenderWindow.h>
@@ -21,10 +23,10 @@
 
 #include "box_style.h"
 #include "command_line.h"
+#include "cut_worker.h"
 #include "grabcut3d/algorithm/error.h"
 #include "grabcut3d/io/mesh_io.h"
 #include "grabcut3d/io/prompt_io.h"
-#include "grabcut3d/mesh/grabcut3d_mesh.h"
 #include "grabcut3d/mesh/mesh_conversion.h"
 #include "grabcut3d/viewer/scene_view.h"
 #include "grabcut3d/viewer/vtk_camera.h"
@@ -68,13 +70,40 @@ struct DrawnBox {
   std::optional<std::pair<double, double>> visible_depth;
 };
 
+/// What the user has asked for: the boxes as drawn, the clicks, the depth switch.
+struct EditState {
+  std::vector<DrawnBox> boxes;
+  std::vector<Click> clicks;
+  bool depth_mode = false;
+
+  std::vector<BoxPrompt> effectiveBoxes() const {
+    std::vector<BoxPrompt> effective;
+    for (const DrawnBox& drawn : boxes) {
+      effective.push_back(drawn.box);
+      if (depth_mode) effective.back().depth = drawn.visible_depth;
+    }
+    return effective;
+  }
+};
+
+/// The cut the worker runs for an edit, until its outcome comes back.
+struct PendingCut {
+  std::uint64_t id = 0;  // CutWorker::start's
+  EditState state;       // shown once the cut is done
+  /// When the edit drew a box: the state it drew it on. A box drawn during the cut goes there
+  /// too, replacing this one (the user drew again rather than wait).
+  std::optional<EditState> box_drawn_on;
+  std::string empty_message;  // said when the boxes hold no face (the edit is dropped)
+  std::string status;         // "segmenting ...", before the stage's words
+};
+
 class Viewer {
  public:
   Viewer(std::shared_ptr<pcl::PolygonMesh> mesh, std::string out_dir)
-      : mesh_(std::move(mesh)), view_(polyDataFromPolygonMesh(*mesh_)), out_(std::move(out_dir)) {
-    // No whole-mesh graph: each box builds its own region's graph (GrabCut3DMesh's default), so
-    // a big scan opens at the cost of reading and drawing it.
-    grabcut_.setInputMesh(mesh_);
+      : mesh_(std::move(mesh)),
+        worker_(mesh_),
+        view_(polyDataFromPolygonMesh(*mesh_)),
+        out_(std::move(out_dir)) {
     window_->AddRenderer(view_.renderer());
     for (vtkTextActor* text : {status_.Get(), help_.Get()}) {
       text->GetTextProperty()->SetFontSize(13);
@@ -94,6 +123,7 @@ class Viewer {
   vtkRenderWindow* window() { return window_; }
   SceneView& view() { return view_; }
   vtkCamera* camera() { return view_.renderer()->GetActiveCamera(); }
+  CutWorker& worker() { return worker_; }
 
   void attach(vtkRenderWindowInteractor* interactor) {
     style_->SetDefaultRenderer(view_.renderer());
@@ -106,19 +136,50 @@ class Viewer {
     interactor->SetInteractorStyle(style_);
   }
 
-  /// Boxes and clicks from a prompt file (their depth ranges as given).
+  /// The GUI thread looks for the worker's outcome and stage ten times a second (after the
+  /// interactor's Initialize: the timer needs its event loop).
+  void startPolling(vtkRenderWindowInteractor* interactor) {
+    interactor->AddObserver(vtkCommand::TimerEvent, this, &Viewer::onTimer, 1.0f);
+    poll_timer_ = interactor->CreateRepeatingTimer(100);
+  }
+
+  /// Replays `log` as if a user made its events, one at a time: before each event the running
+  /// cut is let finish (or reach the hold stage, see CutWorker::holdAt), so a replay gives the
+  /// same results however fast the machine; then it finishes the last cut.
+  void replay(vtkRenderWindowInteractor* interactor, const std::string& log) {
+    const unsigned long observer =
+        interactor->AddObserver(vtkCommand::AnyEvent, this, &Viewer::beforeReplayedEvent, 1.0f);
+    vtkNew<vtkInteractorEventRecorder> player;
+    player->SetInteractor(interactor);
+    player->SetFileName(log.c_str());
+    player->Play();
+    player->SetInteractor(nullptr);
+    interactor->RemoveObserver(observer);
+    finishCut();
+  }
+
+  /// Boxes and clicks from a prompt file (their depth ranges as given), cut before the window
+  /// opens: an error or an empty box throws.
   void setPrompt(const std::vector<BoxPrompt>& boxes, const std::vector<Click>& clicks) {
-    boxes_.clear();
-    for (const BoxPrompt& box : boxes) boxes_.push_back({box, box.depth});
-    clicks_ = clicks;
-    depth_mode_ = !boxes.empty() && boxes.front().depth.has_value();
-    if (!segment()) throw Error("no face of the scene lies inside the box(es) of the prompt");
+    EditState state;
+    for (const BoxPrompt& box : boxes) state.boxes.push_back({box, box.depth});
+    state.clicks = clicks;
+    state.depth_mode = !boxes.empty() && boxes.front().depth.has_value();
+    requestCut(std::move(state), "");
+    worker_.wait();
+    const std::optional<CutOutcome> outcome = worker_.takeOutcome();
+    if (!outcome) return;  // no box: nothing was cut
+    if (!outcome->error.empty()) throw Error(outcome->error);
+    if (outcome->result.initial_foreground == 0)
+      throw Error("no face of the scene lies inside the box(es) of the prompt");
+    showCut(*outcome);
   }
 
   void refresh() {
     const int* size = window_->GetSize();
     help_->SetDisplayPosition(10, size[1] - 10);
-    std::string help = std::string(kHelpLine) + "  [depth " + (depth_mode_ ? "on" : "off") + "]";
+    std::string help =
+        std::string(kHelpLine) + "  [depth " + (latest().depth_mode ? "on" : "off") + "]";
     if (style_->armed()) help = "BOX MODE: drag a rectangle (Esc cancels)\n" + help;
     if (style_->clickMode() == BoxStyle::ClickMode::Object)
       help = "OBJECT CLICKS: left click on the object (o or Esc leaves)\n" + help;
@@ -134,10 +195,18 @@ class Viewer {
     window_->Render();
   }
 
+  /// Blocks until the running cut, if any, is done (a held one is let go) and shows it.
+  void finishCut() {
+    if (!pending_) return;
+    worker_.wait();
+    collectCut();
+  }
+
  private:
   template <typename Action>
   void guarded(Action action) {
     try {
+      collectCut();  // a cut that is done is shown before the next action builds on it
       action();
     } catch (const Error& error) {
       message_ = std::string("error: ") + error.what();
@@ -178,73 +247,128 @@ class Viewer {
       case 'h':
         full_help_ = !full_help_;
         break;
+      case 'q':
+      case 'e':
+        // A save asked for during the cut is kept; any other running cut is cancelled by the
+        // worker's destructor as the viewer closes.
+        if (save_when_done_) guarded([&] { finishCut(); });
+        return false;  // BoxStyle quits
       default:
-        return key != 'q' && key != 'e';  // swallow VTK's other keys
+        return true;  // swallow VTK's other keys
     }
     render();
     return true;
   }
 
-  std::vector<BoxPrompt> effectiveBoxes() const {
-    std::vector<BoxPrompt> boxes;
-    for (const DrawnBox& drawn : boxes_) {
-      boxes.push_back(drawn.box);
-      if (depth_mode_) boxes.back().depth = drawn.visible_depth;
-    }
-    return boxes;
-  }
+  /// The state the next edit applies to: the running cut's, else the one shown.
+  const EditState& latest() const { return pending_ ? pending_->state : shown_; }
 
-  /// Segments with the current boxes; false (and nothing changed) when they hold no face.
-  bool segment() {
-    const std::vector<BoxPrompt> boxes = effectiveBoxes();
+  /// Hands `state` to the worker, cancelling the cut that runs (`state` was built on it, or
+  /// replaces its box); with no box, shows the empty state at once. `box_drawn_on`: the state
+  /// a newly drawn box was added to.
+  void requestCut(EditState state, std::string empty_message,
+                  std::optional<EditState> box_drawn_on = std::nullopt) {
+    if (pending_) std::cout << "cancelled the running cut\n";
+    const std::vector<BoxPrompt> boxes = state.effectiveBoxes();
     if (boxes.empty()) {
+      worker_.cancel();
+      pending_.reset();
+      shown_ = std::move(state);
       labels_.clear();
       view_.setLabels({});
       view_.setBoxes({});
       message_ = "no box: press b and drag a rectangle around an object";
-      return true;
+      return;
     }
-    message_ = "segmenting " + std::to_string(view_.numFaces()) + " faces with " +
-               std::to_string(boxes.size()) + " box(es)...";
-    render();  // the feedback is on screen while the cut runs
-    const auto start = std::chrono::steady_clock::now();
-    // A big box: the status line follows the cut's stages, redrawn at most every two seconds (a
-    // redraw of a big scene costs a good part of a second under software rendering).
-    grabcut_.setStageListener(
-        [this, last = start, base = message_](const std::string& stage) mutable {
-          const auto now = std::chrono::steady_clock::now();
-          if (now - last < std::chrono::seconds(2)) return;
-          message_ = base + " " + apps::stageWords(stage);
-          render();
-          last = std::chrono::steady_clock::now();
-        });
-    grabcut_.setBoxes(boxes);
-    grabcut_.setClicks(clicks_);
-    pcl::PointIndices object_faces;
-    grabcut_.segment(object_faces);
-    const double elapsed =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const SegmentationResult& result = grabcut_.getResult();
-    if (result.initial_foreground == 0) return false;
-    labels_ = result.labels;
-    view_.setLabels(labels_);
-    view_.setBoxes(boxes);
+    PendingCut cut;
+    cut.id = worker_.start({boxes, state.clicks});
+    cut.state = std::move(state);
+    cut.box_drawn_on = std::move(box_drawn_on);
+    cut.empty_message = std::move(empty_message);
+    cut.status = "segmenting " + std::to_string(view_.numFaces()) + " faces with " +
+                 std::to_string(boxes.size()) + " box(es)...";
+    message_ = cut.status;
+    pending_ = std::move(cut);
+    last_status_render_ = std::chrono::steady_clock::now();
+  }
+
+  /// Shows the pending cut's outcome: its labels and state when it found an object, else the
+  /// state shown before (the edit is dropped) and why. Then a save asked for meanwhile.
+  void showCut(const CutOutcome& outcome) {
+    PendingCut cut = std::move(*pending_);
+    pending_.reset();
+    const SegmentationResult& result = outcome.result;
+    if (!outcome.error.empty()) {
+      message_ = "error: " + outcome.error;
+      std::cerr << "grabcut3d_viewer: " << outcome.error << "\n";
+    } else if (result.initial_foreground == 0) {
+      message_ = cut.empty_message;
+    } else {
+      shown_ = std::move(cut.state);
+      labels_ = result.labels;
+      view_.setLabels(labels_);
+      view_.setBoxes(shown_.effectiveBoxes());
+      message_ = summary(outcome);
+      std::cout << message_ << "\n";
+    }
+    if (save_when_done_) {
+      save_when_done_ = false;
+      guarded([&] { save(); });
+    }
+  }
+
+  std::string summary(const CutOutcome& outcome) const {
+    const SegmentationResult& result = outcome.result;
+    const std::size_t boxes = shown_.boxes.size(), clicks = shown_.clicks.size();
     std::ostringstream text;
-    text << boxes.size() << (boxes.size() == 1 ? " box" : " boxes")
-         << (depth_mode_ ? " (depth)" : "")
-         << (clicks_.empty() ? ""
-                             : " + " + std::to_string(clicks_.size()) +
-                                   (clicks_.size() == 1 ? " click" : " clicks"))
-         << (clicks_.empty()             ? ""
-             : grabcut_.getGraphReused() ? " (graph reused)"
-                                         : "")
+    text << boxes << (boxes == 1 ? " box" : " boxes") << (shown_.depth_mode ? " (depth)" : "")
+         << (clicks == 0 ? ""
+                         : " + " + std::to_string(clicks) + (clicks == 1 ? " click" : " clicks"))
+         << (clicks == 0            ? ""
+             : outcome.graph_reused ? " (graph reused)"
+                                    : "")
          << " | in the box: " << result.initial_foreground << " | object: " << result.object_nodes
          << " faces | " << result.iterations
-         << (result.iterations == 1 ? " iteration | " : " iterations | ") << seconds(elapsed)
+         << (result.iterations == 1 ? " iteration | " : " iterations | ")
+         << seconds(outcome.seconds)
          << (result.fallback.empty() ? "" : " | fallback: " + result.fallback);
-    message_ = text.str();
-    std::cout << message_ << "\n";
+    return text.str();
+  }
+
+  /// Shows the worker's outcome, if it has one for the pending cut; true when it did.
+  bool collectCut() {
+    const std::optional<CutOutcome> outcome = worker_.takeOutcome();
+    if (!outcome || !pending_ || outcome->id != pending_->id) return false;
+    showCut(*outcome);
     return true;
+  }
+
+  /// True (the event is not passed on) for the poll timer: the trackball style would replay
+  /// its last rotation on every timer event during a drag.
+  bool onTimer(vtkObject*, unsigned long, void* timer_id) {
+    if (!timer_id || *static_cast<int*>(timer_id) != poll_timer_) return false;
+    if (collectCut()) {
+      render();
+      return true;
+    }
+    if (!pending_) return true;
+    // The status line follows the cut's stages, redrawn at most once a second: a redraw of a
+    // big scene costs a good part of a second under software rendering.
+    const std::string stage = worker_.stage();
+    const std::string text =
+        stage.empty() ? pending_->status : pending_->status + " " + apps::stageWords(stage);
+    const auto now = std::chrono::steady_clock::now();
+    if (text == message_ || now - last_status_render_ < std::chrono::seconds(1)) return true;
+    message_ = text;
+    render();
+    last_status_render_ = now;
+    return true;
+  }
+
+  void beforeReplayedEvent(vtkObject*, unsigned long event, void*) {
+    if (event == vtkCommand::RenderEvent || event == vtkCommand::TimerEvent || !pending_) return;
+    worker_.waitUntilSettled();
+    if (collectCut()) render();
   }
 
   void addBox(const PixelRect& rect) {
@@ -254,66 +378,62 @@ class Viewer {
     }
     const int* size = window_->GetSize();
     DrawnBox drawn{boxPromptFromVtkCamera(camera(), size[0], size[1], rect), std::nullopt};
-    validateBoxPrompt(drawn.box, boxes_.size());
+    validateBoxPrompt(drawn.box, latest().boxes.size());
     drawn.visible_depth = view_.visibleDepthRange(window_, rect);
-    boxes_.push_back(drawn);
-    if (!segment()) {
-      boxes_.pop_back();
-      message_ = "no face inside all boxes: the box was dropped";
-    }
+    // A box drawn while a new box is cut replaces that box (its cut is cancelled).
+    const EditState drawn_on =
+        pending_ && pending_->box_drawn_on ? *pending_->box_drawn_on : latest();
+    EditState state = drawn_on;
+    state.boxes.push_back(drawn);
+    requestCut(std::move(state), "no face inside all boxes: the box was dropped", drawn_on);
   }
 
   void addClick(const Eigen::Vector2d& pixel, bool object) {
-    if (boxes_.empty()) {
+    EditState state = latest();
+    if (state.boxes.empty()) {
       message_ = "draw a box first (b), then click to correct the result";
       return;
     }
     const int* size = window_->GetSize();
     Click click{pinholeFromVtkCamera(camera(), size[0], size[1]), pixel, object};
-    validateClick(click, clicks_.size());
-    clicks_.push_back(click);
-    try {
-      segment();
-    } catch (const Error&) {
-      clicks_.pop_back();  // e.g. the ray hits no face: the click is dropped
-      grabcut_.setClicks(clicks_);
-      throw;
-    }
+    validateClick(click, state.clicks.size());
+    state.clicks.push_back(click);  // a click whose ray hits no face fails its cut: dropped
+    requestCut(std::move(state), "no face inside all boxes");
   }
 
   void undo() {
-    if (!clicks_.empty()) {
-      clicks_.pop_back();
-      segment();
-      return;
-    }
-    if (boxes_.empty()) {
+    EditState state = latest();
+    if (!state.clicks.empty()) {
+      state.clicks.pop_back();
+    } else if (!state.boxes.empty()) {
+      state.boxes.pop_back();
+    } else {
       message_ = "no box to remove";
       return;
     }
-    const DrawnBox last = boxes_.back();
-    boxes_.pop_back();
-    if (!segment()) {  // cannot happen: fewer boxes hold at least as many faces
-      boxes_.push_back(last);
-      message_ = "cannot remove the box";
-    }
+    requestCut(std::move(state), "cannot remove the box");
   }
 
   void reset() {
-    boxes_.clear();
-    clicks_.clear();
-    segment();
+    EditState state = latest();
+    state.boxes.clear();
+    state.clicks.clear();
+    requestCut(std::move(state), "");
   }
 
   void toggleDepth() {
-    depth_mode_ = !depth_mode_;
-    if (!segment()) {
-      depth_mode_ = !depth_mode_;
-      message_ = "no face within the depth ranges: depth range left off";
-    }
+    EditState state = latest();
+    state.depth_mode = !state.depth_mode;
+    requestCut(std::move(state), "no face within the depth ranges: depth range left off");
   }
 
+  /// Saves what is shown; during a cut, what it shows once it is done (the window stays live).
   void save() {
+    if (pending_) {
+      save_when_done_ = true;
+      message_ = pending_->status + " (s: saving once the cut is done)";
+      return;
+    }
     if (labels_.empty()) {
       message_ = "nothing to save: draw a box first";
       return;
@@ -321,29 +441,31 @@ class Viewer {
     const std::string stem = out_ + "/object";
     writeLabels(stem + ".labels.txt", labels_);
     saveMeshPLY(stem + ".ply", extractFaces(*mesh_, labels_));
-    writePrompt(stem + ".prompt.json", effectiveBoxes(), clicks_);
+    writePrompt(stem + ".prompt.json", shown_.effectiveBoxes(), shown_.clicks);
     message_ = "saved object.ply, object.labels.txt, object.prompt.json in " + out_;
     std::cout << message_ << "\n";
   }
 
   std::shared_ptr<pcl::PolygonMesh> mesh_;
-  GrabCut3DMesh grabcut_;
+  CutWorker worker_;
   SceneView view_;
   std::string out_;
   vtkNew<vtkRenderWindow> window_;
   vtkNew<vtkTextActor> status_, help_;
   vtkNew<BoxStyle> style_;
-  std::vector<DrawnBox> boxes_;
-  std::vector<Click> clicks_;
-  bool depth_mode_ = false;
+  EditState shown_;                    // the state whose labels are on screen
+  std::optional<PendingCut> pending_;  // the cut the worker runs, if any
+  bool save_when_done_ = false;
   bool full_help_ = false;
   std::vector<std::uint8_t> labels_;
   std::string message_;
+  int poll_timer_ = -1;
+  std::chrono::steady_clock::time_point last_status_render_;
 };
 
 int run(int argc, char** argv) {
   std::string scene_path = GRABCUT3D_DEMO_SCENE, prompt_path, view_path, screenshot_path,
-              replay_path, record_path, out_dir = ".";
+              replay_path, record_path, hold_stage, out_dir = ".";
   int width = 1024, height = 768;
   bool exit_after = false;
   po::options_description options(
@@ -366,10 +488,14 @@ int run(int argc, char** argv) {
       "exit", po::bool_switch(&exit_after), "exit after the prompt, replay and screenshot")(
       "width", po::value(&width)->default_value(width), "window width (without prompt or view)")(
       "height", po::value(&height)->default_value(height), "window height");
+  // For the tests of a box drawn while a cut runs: each cut pauses as this stage starts until a
+  // new cut cancels it or something waits for it (a save, the end of a replay).
+  po::options_description hidden;
+  hidden.add_options()("hold-cut-at", po::value(&hold_stage), "tests: pause each cut at STAGE");
   po::positional_options_description positional;
   positional.add("scene", 1);
   const std::optional<po::variables_map> parsed =
-      apps::parseArguments(options, argc, argv, positional);
+      apps::parseArguments(options, argc, argv, positional, hidden);
   if (!parsed) return 0;
   const po::variables_map& values = *parsed;
   if (width < 64 || height < 64 || width > 8192 || height > 8192) {
@@ -402,6 +528,7 @@ int run(int argc, char** argv) {
   requireDisplay();
 
   Viewer viewer(mesh, out_dir);
+  viewer.worker().holdAt(hold_stage);
   vtkRenderWindow* window = viewer.window();
   window->SetWindowName(("grabcut3d viewer: " + scene_path).c_str());
   // No multisampling: with Mesa's software OpenGL (Xvfb, no GPU) it halves the frame rate
@@ -420,14 +547,11 @@ int run(int argc, char** argv) {
   interactor->SetRenderWindow(window);
   viewer.attach(interactor);
   interactor->Initialize();
+  viewer.startPolling(interactor);
   viewer.render();
 
   if (!replay_path.empty()) {
-    vtkNew<vtkInteractorEventRecorder> player;
-    player->SetInteractor(interactor);
-    player->SetFileName(replay_path.c_str());
-    player->Play();
-    player->SetInteractor(nullptr);
+    viewer.replay(interactor, replay_path);
     std::cout << "replayed " << replay_path << "\n";
   }
   if (!screenshot_path.empty()) {

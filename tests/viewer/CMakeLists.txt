@@ -23,7 +23,8 @@ if(GRABCUT3D_BUILD_APPS)
     message(STATUS "xvfb-run not found: the viewer tests need an X display (DISPLAY)")
     set(display_prefix)
   endif()
-  foreach(case ReplayedRubberBand ReplayedClicks SecondBox Screenshot VertexColours BadInput)
+  foreach(case ReplayedRubberBand ReplayedClicks SecondBox BoxDrawnDuringACut Screenshot
+                VertexColours BadInput)
     add_test(NAME viewer_apps.${case}
       COMMAND ${display_prefix} $<TARGET_FILE:test_viewer_apps> --gtest_filter=*.${case}*)
     set_tests_properties(viewer_apps.${case} PROPERTIES TIMEOUT 300 RESOURCE_LOCK xvfb LABELS viewer)

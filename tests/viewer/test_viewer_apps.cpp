@@ -84,6 +84,25 @@ class ViewerApps : public ::testing::Test {
     return std::vector<std::uint8_t>(labels.begin(), labels.end());
   }
 
+  /// Replays OUT/events.log in the viewer on the scene, seen through object 1's box, saving
+  /// into OUT; the viewer's output goes to OUT/viewer.log. Its exit status.
+  static int replayInViewer(const std::string& out, const std::string& options = "") {
+    return run(kViewer + " '" + folder_ + "/scene.ply' --view '" + folder_ +
+                   "/object_1.prompt.json' --replay '" + out + "/events.log' --out '" + out + "' " +
+                   options + " --exit",
+               out + "/viewer.log");
+  }
+  /// `grabcut3d segment` with the prompt the viewer saved in OUT gives the very same labels file
+  /// (its output: OUT/cli.log).
+  static void expectTheCliReproducesTheSavedLabels(const std::string& out) {
+    ASSERT_EQ(run(kCli + " segment --mesh '" + folder_ + "/scene.ply' --prompt '" + out +
+                      "/object.prompt.json' --labels '" + out + "/cli.labels.txt'",
+                  out + "/cli.log"),
+              0)
+        << readText(out + "/cli.log");
+    EXPECT_EQ(readText(out + "/cli.labels.txt"), readText(out + "/object.labels.txt"));
+  }
+
   static std::string folder_;
   static SyntheticScene* scene_;
 };
@@ -136,6 +155,13 @@ struct Drag {
   }
 };
 
+void expectSameRect(const PixelRect& a, const PixelRect& b) {
+  EXPECT_EQ(a.u_min, b.u_min);
+  EXPECT_EQ(a.v_min, b.v_min);
+  EXPECT_EQ(a.u_max, b.u_max);
+  EXPECT_EQ(a.v_max, b.v_max);
+}
+
 void expectSameCamera(const PinholeCamera& a, const PinholeCamera& b) {
   EXPECT_EQ(a.width, b.width);
   EXPECT_EQ(a.height, b.height);
@@ -156,22 +182,14 @@ TEST_F(ViewerApps, ReplayedRubberBandExtractsTheObjectAndTheSavedPromptReproduce
   events.key('s');
   events.write(out + "/events.log");
 
-  ASSERT_EQ(
-      run(kViewer + " '" + folder_ + "/scene.ply' --view '" + folder_ +
-              "/object_1.prompt.json' --replay '" + out + "/events.log' --out '" + out + "' --exit",
-          out + "/viewer.log"),
-      0)
-      << readText(out + "/viewer.log");
+  ASSERT_EQ(replayInViewer(out), 0) << readText(out + "/viewer.log");
 
   // The saved prompt: the dragged rectangle, seen through the view's camera.
   const std::vector<BoxPrompt> saved = readPrompt(out + "/object.prompt.json");
   ASSERT_EQ(saved.size(), 1u);
   expectSameCamera(saved[0].camera, loose.camera);
   const PixelRect expected = drag.rect(loose.camera.height);
-  EXPECT_EQ(saved[0].rect.u_min, expected.u_min);
-  EXPECT_EQ(saved[0].rect.v_min, expected.v_min);
-  EXPECT_EQ(saved[0].rect.u_max, expected.u_max);
-  EXPECT_EQ(saved[0].rect.v_max, expected.v_max);
+  expectSameRect(saved[0].rect, expected);
   EXPECT_FALSE(saved[0].depth);
 
   // The saved labels find the object; the mesh holds exactly the object's faces.
@@ -183,12 +201,7 @@ TEST_F(ViewerApps, ReplayedRubberBandExtractsTheObjectAndTheSavedPromptReproduce
   EXPECT_EQ(static_cast<std::int64_t>(loadMesh(out + "/object.ply").polygons.size()), object_faces);
 
   // `grabcut3d segment` with the saved prompt gives the very same labels file.
-  ASSERT_EQ(run(kCli + " segment --mesh '" + folder_ + "/scene.ply' --prompt '" + out +
-                    "/object.prompt.json' --labels '" + out + "/cli.labels.txt'",
-                out + "/cli.log"),
-            0)
-      << readText(out + "/cli.log");
-  EXPECT_EQ(readText(out + "/cli.labels.txt"), readText(out + "/object.labels.txt"));
+  expectTheCliReproducesTheSavedLabels(out);
   std::cout << "replayed box: IoU " << iou << ", " << object_faces << " object faces\n";
 }
 
@@ -204,12 +217,7 @@ TEST_F(ViewerApps, SecondBoxUndoAndDepthRangeKeepTheSavedPromptReproducible) {
   events.key('d');  // depth range on
   events.key('s');
   events.write(out + "/events.log");
-  ASSERT_EQ(
-      run(kViewer + " '" + folder_ + "/scene.ply' --view '" + folder_ +
-              "/object_1.prompt.json' --replay '" + out + "/events.log' --out '" + out + "' --exit",
-          out + "/viewer.log"),
-      0)
-      << readText(out + "/viewer.log");
+  ASSERT_EQ(replayInViewer(out), 0) << readText(out + "/viewer.log");
   const std::string log = readText(out + "/viewer.log");
   EXPECT_NE(log.find("2 boxes |"), std::string::npos) << log;
   EXPECT_NE(log.find("1 box (depth) |"), std::string::npos) << log;
@@ -225,12 +233,42 @@ TEST_F(ViewerApps, SecondBoxUndoAndDepthRangeKeepTheSavedPromptReproducible) {
 
   const std::vector<std::uint8_t> labels = readMask(out + "/object.labels.txt");
   EXPECT_GE(scoreBinary(labels, truthOf(1)).iou(), 0.9);
-  ASSERT_EQ(run(kCli + " segment --mesh '" + folder_ + "/scene.ply' --prompt '" + out +
-                    "/object.prompt.json' --labels '" + out + "/cli.labels.txt'",
-                out + "/cli.log"),
-            0)
-      << readText(out + "/cli.log");
-  EXPECT_EQ(readText(out + "/cli.labels.txt"), readText(out + "/object.labels.txt"));
+  expectTheCliReproducesTheSavedLabels(out);
+}
+
+// A box drawn while another box's cut runs cancels that cut and replaces its box: the result,
+// and what s saves, are the second box's alone. --hold-cut-at (a switch for tests) pauses each
+// cut as its first max-flow starts, until a new cut cancels it or the save waits for it, so the
+// second box comes while the first cut runs however fast the machine is.
+TEST_F(ViewerApps, BoxDrawnDuringACutReplacesTheBoxBeingCut) {
+  const std::string out = folder_ + "/during";
+  ASSERT_EQ(::mkdir(out.c_str(), 0755), 0);
+  const BoxPrompt& loose = scene_->objects[0].loose_box;
+  const Drag second(loose);
+  EventLog events;
+  events.boxDrag(20, loose.camera.height - 20, 140, loose.camera.height - 140);  // top left
+  events.boxDrag(second.x0, second.y0, second.x1, second.y1);
+  events.key('s');  // while the second cut is held: saved once it is done
+  events.write(out + "/events.log");
+  ASSERT_EQ(replayInViewer(out, "--hold-cut-at max_flow"), 0) << readText(out + "/viewer.log");
+  const std::string log = readText(out + "/viewer.log");
+  EXPECT_NE(log.find("cancelled the running cut"), std::string::npos) << log;
+  // One cut finished, the second box's: the first never showed.
+  std::size_t finished = 0;
+  for (std::size_t at = log.find("| in the box:"); at != std::string::npos;
+       at = log.find("| in the box:", at + 1))
+    ++finished;
+  EXPECT_EQ(finished, 1u) << log;
+  EXPECT_NE(log.find("\n1 box |"), std::string::npos) << log;
+
+  const std::vector<BoxPrompt> saved = readPrompt(out + "/object.prompt.json");
+  ASSERT_EQ(saved.size(), 1u);
+  const PixelRect expected = second.rect(loose.camera.height);
+  expectSameRect(saved[0].rect, expected);
+  const std::vector<std::uint8_t> labels = readMask(out + "/object.labels.txt");
+  EXPECT_GE(scoreBinary(labels, truthOf(1)).iou(), 0.9);
+  // The labels are the second box's alone: `grabcut3d segment` with that box gives them.
+  expectTheCliReproducesTheSavedLabels(out);
 }
 
 TEST_F(ViewerApps, ReplayedClicksCorrectTheBoxAndTheSavedPromptKeepsThem) {
@@ -253,12 +291,7 @@ TEST_F(ViewerApps, ReplayedClicksCorrectTheBoxAndTheSavedPromptKeepsThem) {
   events.click(ox, oy);
   events.key('s');
   events.write(out + "/events.log");
-  ASSERT_EQ(
-      run(kViewer + " '" + folder_ + "/scene.ply' --view '" + folder_ +
-              "/object_1.prompt.json' --replay '" + out + "/events.log' --out '" + out + "' --exit",
-          out + "/viewer.log"),
-      0)
-      << readText(out + "/viewer.log");
+  ASSERT_EQ(replayInViewer(out), 0) << readText(out + "/viewer.log");
   const std::string log = readText(out + "/viewer.log");
   // Both clicks' discs lie inside the box region: the cut runs again on the graph built for
   // the box.
@@ -276,12 +309,7 @@ TEST_F(ViewerApps, ReplayedClicksCorrectTheBoxAndTheSavedPromptKeepsThem) {
   expectSameCamera(saved.clicks[1].camera, loose.camera);
 
   // The CLI with the saved prompt: the same labels, and each clicked face has its label.
-  ASSERT_EQ(run(kCli + " segment --mesh '" + folder_ + "/scene.ply' --prompt '" + out +
-                    "/object.prompt.json' --labels '" + out + "/cli.labels.txt'",
-                out + "/cli.log"),
-            0)
-      << readText(out + "/cli.log");
-  EXPECT_EQ(readText(out + "/cli.labels.txt"), readText(out + "/object.labels.txt"));
+  ASSERT_NO_FATAL_FAILURE(expectTheCliReproducesTheSavedLabels(out));
   const std::string cli_log = readText(out + "/cli.log");
   const std::size_t at = cli_log.find("clicked faces: ");
   ASSERT_NE(at, std::string::npos) << cli_log;
