@@ -1,7 +1,8 @@
 // Cancelling a segmentation: a token set before segment(), or while it runs (by a stage listener
 // at a chosen stage, so that the test does not depend on timing), stops it with Cancelled before
 // any later stage starts, and the next segment() on the same solver gives the labels of a run
-// that was never cancelled. The solvers' own polls: test_max_flow_solvers.cpp.
+// that was never cancelled. The solvers' own polls: test_max_flow_solvers.cpp; GrabCut3DMesh's
+// region and adjacency: tests/mesh.
 
 #include <gtest/gtest.h>
 
@@ -138,6 +139,18 @@ TEST(Cancellation, TheDataTermsSearchStopsOnASetToken) {
       computeDataTerm(*scene.graph, weights, scene.foreground, parameters, CancelToken());
   EXPECT_EQ(plain.path_distance, with_token.path_distance);
   EXPECT_EQ(plain.settle_order, with_token.settle_order);
+}
+
+TEST(Cancellation, TheFaceGraphBuilderStopsOnASetTokenAndLeavesTheReportAlone) {
+  const MeshArrays mesh = testing::grid(30, 20);
+  const CancelToken token;
+  token.cancel();
+  MeshTopologyReport report;
+  report.components = -7;
+  EXPECT_THROW(buildFaceGraph(mesh, &report, token), Cancelled);
+  EXPECT_EQ(report.components, -7);
+  EXPECT_EQ(buildFaceGraph(mesh, &report, CancelToken()).neighbors, buildFaceGraph(mesh).neighbors);
+  EXPECT_EQ(report.components, 1);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <thread>
 
+#include "grabcut3d/algorithm/cancel_token.h"
 #include "grabcut3d/algorithm/error.h"
 #include "grabcut3d/evaluation/binary_scores.h"
 #include "grabcut3d/mesh/grabcut3d_mesh.h"
@@ -124,6 +125,56 @@ TEST(GrabCut3DMesh, InputIsReadOnceAndBothOutputsAgree) {
   from_view.segment(view_faces);
   EXPECT_EQ(view_faces.indices, faces.indices);
   EXPECT_THROW(from_view.segment(object), Error);  // the object mesh needs a PCL input
+}
+
+// A segment() cancelled as any of its stages starts (the box's region and adjacency included)
+// throws Cancelled, and the same object's next segment(), with a fresh token, gives the labels of
+// an object that was never cancelled. Each round first segments another box to the end, so the
+// cancelled call has a graph to replace, as in the viewer when a new box replaces the one cut.
+TEST(GrabCut3DMesh, ACancelledSegmentationLeavesTheObjectUsable) {
+  const SyntheticScene scene = generateSyntheticScene(SyntheticSceneSpec{20000, 3, 0.0, true, 4});
+  auto mesh = std::make_shared<pcl::PolygonMesh>(polygonMeshFromArrays(scene.mesh));
+  const std::vector<BoxPrompt> first = {scene.objects[0].loose_box},
+                               second = {scene.objects[1].loose_box};
+  GrabCut3DMesh never_cancelled;
+  never_cancelled.setInputMesh(mesh);
+  never_cancelled.setBoxes(second);
+  std::vector<std::string> stages;
+  never_cancelled.setStageListener([&](const std::string& stage) { stages.push_back(stage); });
+  pcl::PointIndices expected;
+  never_cancelled.segment(expected);
+  const std::vector<std::string> all_stages = stages;
+  ASSERT_GE(all_stages.size(), 4u);
+  EXPECT_EQ(all_stages[0], "region");
+
+  GrabCut3DMesh grabcut;
+  grabcut.setInputMesh(mesh);
+  for (std::size_t at = 0; at < all_stages.size(); ++at) {
+    SCOPED_TRACE(::testing::Message() << "cancelled at " << all_stages[at]);
+    pcl::PointIndices faces;
+    grabcut.setStageListener(nullptr);
+    grabcut.setCancelToken(CancelToken());
+    grabcut.setBoxes(first);
+    grabcut.segment(faces);
+    const SegmentationResult first_result = grabcut.getResult();
+
+    const CancelToken token;
+    grabcut.setCancelToken(token);
+    stages.clear();
+    grabcut.setStageListener([&](const std::string& stage) {
+      stages.push_back(stage);
+      if (stages.size() == at + 1) token.cancel();
+    });
+    grabcut.setBoxes(second);
+    EXPECT_THROW(grabcut.segment(faces), Cancelled);
+    EXPECT_EQ(stages.size(), at + 1);
+    EXPECT_EQ(grabcut.getResult().labels, first_result.labels);  // the last finished result
+
+    grabcut.setStageListener(nullptr);
+    grabcut.setCancelToken(CancelToken());
+    grabcut.segment(faces);
+    EXPECT_EQ(faces.indices, expected.indices);
+  }
 }
 
 // The library keeps no shared mutable state: segmentations on eight threads at once, each of

@@ -146,15 +146,17 @@ std::vector<std::int32_t> faceRegion(const MeshArrays& mesh,
   return region;
 }
 
-SurfaceGraph buildFaceGraph(const MeshArrays& mesh, MeshTopologyReport* report) {
+SurfaceGraph buildFaceGraph(const MeshArrays& mesh, MeshTopologyReport* report,
+                            const CancelToken& cancel) {
   std::vector<std::int32_t> all(mesh.numFaces());
   for (std::int32_t f = 0; f < mesh.numFaces(); ++f) all[f] = f;
-  return buildFaceGraph(mesh, all, report);
+  return buildFaceGraph(mesh, all, report, cancel);
 }
 
 SurfaceGraph buildFaceGraph(const MeshArrays& mesh, const std::vector<std::int32_t>& faces,
-                            MeshTopologyReport* report) {
+                            MeshTopologyReport* report, const CancelToken& cancel) {
   validateMesh(mesh, &faces);
+  cancel.throwIfCancelled();
   MeshTopologyReport stats;
   const std::int32_t num_faces = static_cast<std::int32_t>(faces.size());
   SurfaceGraph graph;
@@ -165,6 +167,7 @@ SurfaceGraph buildFaceGraph(const MeshArrays& mesh, const std::vector<std::int32
     faceGeometry(mesh, faces[node], graph.positions[node], graph.normals[node], graph.areas[node]);
     if (graph.areas[node] == 0.0) ++stats.degenerate_faces;
   }
+  cancel.throwIfCancelled();
 
   // Counting sort of polygon sides by their smaller vertex (renumbered densely over the faces'
   // vertices): sides sharing both vertices then sit together in a short bucket, which beats a
@@ -205,6 +208,7 @@ SurfaceGraph buildFaceGraph(const MeshArrays& mesh, const std::vector<std::int32
     if (local_vertex[v] >= 0) global_vertex[local_vertex[v]] = static_cast<std::int32_t>(v);
   }
   local_vertex = {};
+  cancel.throwIfCancelled();
 
   // Buckets hold a vertex's few sides: an insertion sort, stable so faces stay in order. Then
   // visit(v, group, group_end) for each edge: the sides of v sharing their other vertex.
@@ -229,6 +233,7 @@ SurfaceGraph buildFaceGraph(const MeshArrays& mesh, const std::vector<std::int32
       *j = side;
     }
   }
+  cancel.throwIfCancelled();
   // The links go straight into the CSR arrays: one pass counts each face's links, a second
   // writes them. Cheaper than a link list sorted afterwards, mostly in memory first touched.
   std::vector<std::int64_t>& offsets = graph.offsets;
@@ -287,7 +292,9 @@ SurfaceGraph buildFaceGraph(const MeshArrays& mesh, const std::vector<std::int32
       }
     });
   }
+  cancel.throwIfCancelled();
   sortAndMergeLinks(graph);
+  cancel.throwIfCancelled();
 
   // Orientation: propagate a flip bit across manifold edges (flip differs where the windings
   // agree), one breadth-first walk per component over the CSR of the manifold edges.
@@ -321,6 +328,7 @@ SurfaceGraph buildFaceGraph(const MeshArrays& mesh, const std::vector<std::int32
     }
   }
 
+  cancel.throwIfCancelled();
   // Each manifold edge is listed from both of its faces: count both, halve.
   std::int64_t conflict_ends = 0;
   for (std::int32_t f = 0; f < num_faces; ++f) {

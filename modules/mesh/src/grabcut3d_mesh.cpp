@@ -107,7 +107,7 @@ std::shared_ptr<const SurfaceGraph> GrabCut3DMesh::getGraph() {
   // A non-finite vertex fails even when no face uses it, after any bad face, as in the box
   // region path (faceCentroids checks in that order).
   if (vertex_scan_.first_non_finite >= 0) faceCentroids(arrays);
-  SurfaceGraph graph = buildFaceGraph(arrays, &topology_);
+  SurfaceGraph graph = buildFaceGraph(arrays, &topology_, cancel_);
   input_timings_.emplace_back("adjacency", watch.lap());
   // Kept with the graph: a later prompt may turn the colour term on.
   graph.colours = faceColours(*view_, vertexColours());
@@ -193,10 +193,9 @@ void GrabCut3DMesh::runOnBoxRegion() {
   RegionCache& cache = region_cache_;
   // The region's graph, with the faces' colours when the colour term wants them.
   const bool with_colours = parameters_.colour.weight > 0.0;
-  auto build_graph = [&] {
-    SurfaceGraph graph = buildFaceGraph(cache.region.mesh, &topology_);
-    if (with_colours) graph.colours = faceColours(*view_, vertexColours(), cache.region.faces);
-    cache.with_colours = with_colours;
+  auto build_graph = [&](const BoxRegion& region) {
+    SurfaceGraph graph = buildFaceGraph(region.mesh, &topology_, cancel_);
+    if (with_colours) graph.colours = faceColours(*view_, vertexColours(), region.faces);
     return std::make_shared<const SurfaceGraph>(std::move(graph));
   };
   graph_reused_ =
@@ -207,7 +206,8 @@ void GrabCut3DMesh::runOnBoxRegion() {
     cache.region = findBoxRegion(*view_, vertex_scan_, boxes_, &region_timings);
     watch.lap();
     announce("adjacency");
-    cache.graph = build_graph();
+    cache.graph = build_graph(cache.region);
+    cache.with_colours = with_colours;
     region_timings.emplace_back("adjacency", watch.lap());
     for (std::size_t k = 0; k < cache.region.faces.size(); ++k)
       if (cache.region.foreground[k]) cache.frustum_faces.push_back(cache.region.faces[k]);
@@ -246,16 +246,21 @@ void GrabCut3DMesh::runOnBoxRegion() {
                         std::back_inserter(missing));
     if (!missing.empty()) {
       watch.lap();
-      cache.extra_faces = sortedUnion(cache.extra_faces, missing);
-      cache.region = boxRegion(*view_, sortedUnion(covered, missing));
+      BoxRegion region = boxRegion(*view_, sortedUnion(covered, missing));
       // boxRegion marks every face it was given as foreground: F is the frustum's alone.
-      cache.covered = cache.region.foreground;
-      for (std::size_t k = 0; k < cache.region.faces.size(); ++k)
-        cache.region.foreground[k] = std::binary_search(
-            cache.frustum_faces.begin(), cache.frustum_faces.end(), cache.region.faces[k]);
+      std::vector<std::uint8_t> region_covered = region.foreground;
+      for (std::size_t k = 0; k < region.faces.size(); ++k)
+        region.foreground[k] = std::binary_search(cache.frustum_faces.begin(),
+                                                  cache.frustum_faces.end(), region.faces[k]);
       region_timings.emplace_back("region", watch.lap());
-      cache.graph = build_graph();
+      // Built before the cache changes: a cancelled build leaves the cache as it was.
+      std::shared_ptr<const SurfaceGraph> graph = build_graph(region);
       region_timings.emplace_back("adjacency", watch.lap());
+      cache.extra_faces = sortedUnion(cache.extra_faces, missing);
+      cache.region = std::move(region);
+      cache.covered = std::move(region_covered);
+      cache.graph = std::move(graph);
+      cache.with_colours = with_colours;
       graph_reused_ = false;
     }
   }

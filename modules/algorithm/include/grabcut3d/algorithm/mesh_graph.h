@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 
+#include "grabcut3d/algorithm/cancel_token.h"
 #include "grabcut3d/algorithm/surface_graph.h"
 
 namespace grabcut3d {
@@ -48,13 +49,18 @@ struct MeshTopologyReport {
 /// Throws grabcut3d::Error naming the face for fewer than 3 vertices or an index out of range,
 /// and naming the vertex for a non-finite coordinate. Faces with a repeated vertex are kept; the
 /// repeated corner contributes no edge.
-SurfaceGraph buildFaceGraph(const MeshArrays& mesh, MeshTopologyReport* report = nullptr);
+///
+/// `cancel` is checked between the builder's passes (each linear in the faces): a set token
+/// makes it throw Cancelled, and `report` is then left as it was.
+SurfaceGraph buildFaceGraph(const MeshArrays& mesh, MeshTopologyReport* report = nullptr,
+                            const CancelToken& cancel = CancelToken());
 
 /// The face graph of a subset of the faces: node k is face faces[k] (listed in increasing
 /// order), linked to the other listed faces it shares an edge with. The same rules as above,
 /// applied within the subset (orientation is decided per connected part of the subset).
 SurfaceGraph buildFaceGraph(const MeshArrays& mesh, const std::vector<std::int32_t>& faces,
-                            MeshTopologyReport* report = nullptr);
+                            MeshTopologyReport* report = nullptr,
+                            const CancelToken& cancel = CancelToken());
 
 /// The centroid of every face, as buildFaceGraph computes them (for the frustum test before any
 /// graph exists); faceCentroid: one face, unchecked.
