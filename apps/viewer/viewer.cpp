@@ -278,6 +278,7 @@ class Viewer {
       view_.setLabels({});
       view_.setBoxes({});
       message_ = "no box: press b and drag a rectangle around an object";
+      saveIfAsked();  // the cut it waited for is cancelled
       return;
     }
     PendingCut cut;
@@ -311,10 +312,14 @@ class Viewer {
       message_ = summary(outcome);
       std::cout << message_ << "\n";
     }
-    if (save_when_done_) {
-      save_when_done_ = false;
-      guarded([&] { save(); });
-    }
+    saveIfAsked();
+  }
+
+  /// The save that s asked for during a cut, now that no cut runs.
+  void saveIfAsked() {
+    if (!save_when_done_) return;
+    save_when_done_ = false;
+    guarded([&] { save(); });
   }
 
   std::string summary(const CutOutcome& outcome) const {
