@@ -43,7 +43,8 @@ constexpr const char* kFullHelp =
     "mouse (navigation): left drag rotates, shift + left or middle drag pans,\n"
     "                    right drag or wheel zooms, ctrl + left drag spins\n"
     "b   box mode: the next left drag draws a rectangle; on release the object is\n"
-    "    segmented from all boxes drawn (turn the scene and press b again: they intersect)\n"
+    "    segmented from all boxes drawn (turn the scene and press b again: they intersect);\n"
+    "    the window stays live while it is cut, and a box drawn meanwhile replaces it\n"
     "o   object-click mode: each left click (no drag) marks the surface under it as object;\n"
     "    x   background-click mode: each left click marks it as background. After each click\n"
     "    the object is segmented again (the face hit and a small disc around it keep the\n"
@@ -55,7 +56,7 @@ constexpr const char* kFullHelp =
     "d   depth range on/off: each box keeps only what lies within the depth span of the\n"
     "    surface it saw when drawn (plus 10%)\n"
     "s   save DIR/object.ply, DIR/object.labels.txt, DIR/object.prompt.json (DIR: --out;\n"
-    "    the prompt holds the boxes and the clicks)\n"
+    "    the prompt holds the boxes and the clicks; during a cut, once it is done)\n"
     "    (grabcut3d segment --prompt DIR/object.prompt.json gives the same labels)\n"
     "c   view the whole scene       h   this help       q   quit";
 

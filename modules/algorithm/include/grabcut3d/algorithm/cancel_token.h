@@ -48,7 +48,6 @@ class CancelPoll {
     countdown_ = period_;
     token_.throwIfCancelled();
   }
-  const CancelToken& token() const { return token_; }
 
  private:
   CancelToken token_;
