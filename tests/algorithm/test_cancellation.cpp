@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "cancelling_listener.h"
 #include "grabcut3d/algorithm/cancel_token.h"
 #include "grabcut3d/algorithm/data_term.h"
 #include "grabcut3d/algorithm/edge_weights.h"
@@ -83,11 +84,7 @@ void expectCancelledAtEveryStage(const Parameters& parameters) {
                  << "cancelled at stage " << at << ", " << reference_stages[at]);
     const CancelToken token;
     solver.setCancelToken(token);
-    stages.clear();
-    solver.setStageListener([&](const std::string& stage) {
-      stages.push_back(stage);
-      if (stages.size() == at + 1) token.cancel();
-    });
+    solver.setStageListener(testing::cancellingAtStage(stages, token, at));
     EXPECT_THROW(solver.segment(prompt), Cancelled);
     EXPECT_EQ(stages, std::vector<std::string>(reference_stages.begin(),
                                                reference_stages.begin() + at + 1));

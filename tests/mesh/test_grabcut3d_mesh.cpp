@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <thread>
 
+#include "cancelling_listener.h"
 #include "grabcut3d/algorithm/cancel_token.h"
 #include "grabcut3d/algorithm/error.h"
 #include "grabcut3d/evaluation/binary_scores.h"
@@ -160,11 +161,7 @@ TEST(GrabCut3DMesh, ACancelledSegmentationLeavesTheObjectUsable) {
 
     const CancelToken token;
     grabcut.setCancelToken(token);
-    stages.clear();
-    grabcut.setStageListener([&](const std::string& stage) {
-      stages.push_back(stage);
-      if (stages.size() == at + 1) token.cancel();
-    });
+    grabcut.setStageListener(testing::cancellingAtStage(stages, token, at));
     grabcut.setBoxes(second);
     EXPECT_THROW(grabcut.segment(faces), Cancelled);
     EXPECT_EQ(stages.size(), at + 1);
