@@ -55,11 +55,6 @@ void CutWorker::cancel() {
   changed_.notify_all();
 }
 
-bool CutWorker::busy() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  return queued_ || running_;
-}
-
 std::string CutWorker::stage() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return stage_;

@@ -52,8 +52,6 @@ class CutWorker {
   std::uint64_t start(CutRequest request);
   /// Cancels the queued or running cut, if any; it reports nothing.
   void cancel();
-  /// A cut is queued or running.
-  bool busy() const;
   /// The stage the running cut is in (a StageListener name; empty before its first stage).
   std::string stage() const;
   /// The latest request's outcome, once, when it has finished.
@@ -85,7 +83,7 @@ class CutWorker {
   std::string stage_;
   std::string hold_stage_;
   std::optional<CutOutcome> outcome_;
-  std::thread thread_;  // last: it starts once every member above exists
+  std::thread thread_;  // started by the constructor, joined by the destructor
 };
 
 }  // namespace grabcut3d::viewer
