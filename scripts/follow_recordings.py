@@ -10,7 +10,9 @@ labels are scored against its truth (IoU; a frame where the object is wholly hid
 nothing is returned, 0 otherwise). Each --variant adds a run with extra capture flags (the
 default run is named "defaults"). Prints per seed and variant: mean IoU, the worst frame, frames
 below 0.9, frames hidden by truth and by the follower, and the median seconds per frame of the
-capture's own report; --csv writes one line per frame.
+capture's own report; --csv writes one line per frame. --strip OUT.png --strip-frames A,B,...
+puts those frames' pictures (the first seed, the defaults) side by side at half size (needs
+VTK's Python module, Debian's python3-vtk9).
 """
 import argparse
 import csv
@@ -55,6 +57,30 @@ def follow(cli, frames_folder, rect, out, flags):
     return rows
 
 
+def strip(out, pictures):
+    import vtk
+
+    append = vtk.vtkImageAppend()
+    append.SetAppendAxis(0)
+    for picture in pictures:
+        reader = vtk.vtkPNGReader()
+        reader.SetFileName(picture)
+        rgb = vtk.vtkImageExtractComponents()
+        rgb.SetInputConnection(reader.GetOutputPort())
+        rgb.SetComponents(0, 1, 2)
+        rgb.Update()
+        width, height, _ = rgb.GetOutput().GetDimensions()
+        half = vtk.vtkImageResize()
+        half.SetInputConnection(rgb.GetOutputPort())
+        half.SetOutputDimensions(width // 2, height // 2, 1)
+        half.Update()
+        append.AddInputConnection(half.GetOutputPort())
+    writer = vtk.vtkPNGWriter()
+    writer.SetFileName(out)
+    writer.SetInputConnection(append.GetOutputPort())
+    writer.Write()
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--cli", required=True)
@@ -63,6 +89,8 @@ def main():
     parser.add_argument("--frames", type=int, default=100)
     parser.add_argument("--variant", action="append", default=[])
     parser.add_argument("--csv")
+    parser.add_argument("--strip")
+    parser.add_argument("--strip-frames", default="30,45,56,84")
     args = parser.parse_args()
     variants = [("defaults", [])]
     for text in args.variant:
@@ -89,6 +117,10 @@ def main():
             lines += [dict(variant=name, seed=seed, **r) for r in rows]
         print(f"| {name} | all | {statistics.mean(all_ious):.3f} | {min(all_ious):.3f} | "
               f"{sum(i < 0.9 for i in all_ious)} | | |")
+    if args.strip:
+        first = args.seeds.split(",")[0]
+        strip(args.strip, [os.path.join(args.work, f"out_defaults_seed{first}", f"frame_{k}.png")
+                           for k in args.strip_frames.split(",")])
     if args.csv:
         with open(args.csv, "w", newline="") as f:
             writer = csv.DictWriter(f, fieldnames=list(lines[0].keys()))
