@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include <Eigen/Geometry>
 
@@ -127,6 +128,43 @@ TEST(BoxPrompt, InvalidBoxesAreNamed) {
   box = centredBox();
   box.camera.width = 0;
   expectInvalid(box, "width");
+}
+
+TEST(BoxAroundPixels, GrowsByItsPixelCountAndStaysInTheImage) {
+  const PinholeCamera camera;  // 640 x 480
+  // 100 x 50 pixels (bounds included): 15% is 15 and 7.5 pixels each side.
+  const BoxPrompt box = boxAroundPixels(camera, 200, 100, 299, 149, 0.15);
+  EXPECT_EQ(box.rect.u_min, 185.0);
+  EXPECT_EQ(box.rect.u_max, 314.0);
+  EXPECT_EQ(box.rect.v_min, 92.5);
+  EXPECT_EQ(box.rect.v_max, 156.5);
+  EXPECT_EQ(box.camera.fx, camera.fx);
+  // At the image's corner: clipped to [0, 639] x [0, 479].
+  const BoxPrompt corner = boxAroundPixels(camera, 0, 400, 9, 479, 0.5);
+  EXPECT_EQ(corner.rect.u_min, 0.0);
+  EXPECT_EQ(corner.rect.u_max, 14.0);
+  EXPECT_EQ(corner.rect.v_min, 360.0);
+  EXPECT_EQ(corner.rect.v_max, 479.0);
+  // No margin: the pixels' own rectangle.
+  const BoxPrompt tight = boxAroundPixels(camera, 5, 6, 7, 8, 0.0);
+  EXPECT_EQ(tight.rect.u_min, 5.0);
+  EXPECT_EQ(tight.rect.v_max, 8.0);
+}
+
+TEST(BoxAroundPoints, BoundsTheProjectionsInFrontEnlargedAndClipped) {
+  const PinholeCamera camera;  // 640 x 480, fx = fy = 525, principal point (319.5, 239.5)
+  // Two points in front project to (319.5 +- 52.5, 239.5); one behind the camera is left out.
+  const std::vector<Eigen::Vector3d> points = {{-0.1, 0, 1}, {0.1, 0, 1}, {5, 5, -1}};
+  const BoxPrompt box = boxAroundPoints(camera, points, 0.5);
+  EXPECT_DOUBLE_EQ(box.rect.u_min, 319.5 - 52.5 - 52.5);
+  EXPECT_DOUBLE_EQ(box.rect.u_max, 319.5 + 52.5 + 52.5);
+  EXPECT_DOUBLE_EQ(box.rect.v_min, 239.5);
+  EXPECT_DOUBLE_EQ(box.rect.v_max, 239.5);
+  // Far off to the side: clipped to the image.
+  const BoxPrompt clipped = boxAroundPoints(camera, {{-1, 0, 1}, {0, 0, 1}}, 0.0);
+  EXPECT_EQ(clipped.rect.u_min, 0.0);
+  EXPECT_DOUBLE_EQ(clipped.rect.u_max, 319.5);
+  EXPECT_THROW(boxAroundPoints(camera, {{0, 0, -1}}, 0.1), Error);
 }
 
 }  // namespace
