@@ -72,6 +72,40 @@ TEST(Visibility, AnyBoxThatSeesAPointMakesItVisible) {
   EXPECT_THROW(visibleInBoxes(points, all, {}, -1.0), Error);
 }
 
+// The depth reach: the box frames a plate 0.4 wide at depth 1 (its rectangle 0.4 wide there);
+// what lies behind that plate is kept within reach x 0.4 and dropped beyond, what lies beside
+// it (nothing nearer in its cells) and outside the rectangle is never dropped.
+TEST(Visibility, TheDepthReachDropsWhatLiesFarBehindTheSurfaceSeen) {
+  std::vector<Eigen::Vector3d> points;
+  addPlate(points, 1.0, 0.0, 20, 0.02);  // 0..399: the plate seen, 0.4 wide
+  addPlate(points, 1.3, 0.0, 10, 0.04);  // 400..499: its back, 0.3 behind
+  addPlate(points, 2.0, 0.0, 10, 0.04);  // 500..599: far behind, 1.0
+  points.emplace_back(3.0, 0.0, 3.0);    // 600: beside the box's rectangle, far away
+  const std::vector<std::uint8_t> all(points.size(), 1);
+  const std::vector<BoxPrompt> box = {boxOver(29.5, 29.5, 69.5, 69.5)};  // 41 px: 0.41 at z 1
+  EXPECT_NEAR(boxSizeAtDepth(box.front(), 1.0), 0.41, 1e-9);
+  auto count = [&](const std::vector<std::uint8_t>& kept, std::size_t begin, std::size_t end) {
+    int n = 0;
+    for (std::size_t i = begin; i < end; ++i) n += kept[i];
+    return n;
+  };
+  const std::vector<std::uint8_t> reach_1 = withinDepthReach(points, all, box, 1.0);
+  EXPECT_EQ(count(reach_1, 0, 400), 400);
+  EXPECT_EQ(count(reach_1, 400, 500), 100);  // 0.3 behind, within 0.41
+  EXPECT_LT(count(reach_1, 500, 600), 10);   // 1.0 behind: dropped but at the plate's rim
+  EXPECT_TRUE(reach_1[600]);
+  const std::vector<std::uint8_t> reach_half = withinDepthReach(points, all, box, 0.5);
+  EXPECT_LT(count(reach_half, 400, 500), 10);  // 0.3 behind, beyond 0.2
+  const std::vector<std::uint8_t> reach_3 = withinDepthReach(points, all, box, 3.0);
+  EXPECT_EQ(count(reach_3, 0, 601), 601);
+  // Non-candidates stay out; a second box limits too (every box must see it near).
+  std::vector<std::uint8_t> some = all;
+  some[0] = 0;
+  EXPECT_FALSE(withinDepthReach(points, some, box, 3.0)[0]);
+  EXPECT_THROW(withinDepthReach(points, all, box, 0.0), Error);
+  EXPECT_THROW(withinDepthReach(points, std::vector<std::uint8_t>(3, 1), box, 1.0), Error);
+}
+
 // The component filter's factors: 1 where a box sees the point, the hidden weight behind the
 // nearer plate; none at all at weight 1 or without boxes.
 TEST(Visibility, FactorsWeighTheHiddenPointsOnly) {

@@ -30,6 +30,9 @@ void validateParameters(const Parameters& p) {
           "energy.filtered_sigma_u_factor", p.energy.filtered_sigma_u_factor, "a finite value > 0");
   require(p.energy.hard_background_cost > 0.0, "energy.hard_background_cost",
           p.energy.hard_background_cost, "a value > 0 (infinity for hard constraints)");
+  require(std::isfinite(p.frustum.depth_reach) && p.frustum.depth_reach >= 0.0,
+          "frustum.depth_reach", p.frustum.depth_reach,
+          "a finite value >= 0 (0: the whole frustum)");
   require(std::isfinite(p.component_filter.hole_bridge_links) &&
               p.component_filter.hole_bridge_links >= 0.0,
           "component_filter.hole_bridge_links", p.component_filter.hole_bridge_links,

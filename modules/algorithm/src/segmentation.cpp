@@ -42,19 +42,27 @@ GrabCutSolver::~GrabCutSolver() = default;
 
 namespace {
 
-// F of the prompt: given, or the nodes inside every box's frustum.
-NodeMask boxForeground(const SurfaceGraph& graph, const Prompt& prompt, StageTimer& timer) {
+// F of the prompt: given, or the nodes inside every box's frustum; then, with a depth reach,
+// only what lies near the surface the boxes' cameras see.
+NodeMask boxForeground(const SurfaceGraph& graph, const Prompt& prompt,
+                       const Parameters::Frustum& frustum, StageTimer& timer) {
   for (std::size_t b = 0; b < prompt.boxes.size(); ++b) validateBoxPrompt(prompt.boxes[b], b);
+  NodeMask foreground;
   if (!prompt.initial_foreground) {
     auto timing = timer.stage("frustum");
-    return insideAllFrusta(graph.positions, prompt.boxes);
+    foreground = insideAllFrusta(graph.positions, prompt.boxes);
+  } else {
+    foreground = *prompt.initial_foreground;
+    if (foreground.size() != static_cast<std::size_t>(graph.numNodes())) {
+      throw Error("segment: the initial foreground has " + std::to_string(foreground.size()) +
+                  " entries for " + std::to_string(graph.numNodes()) + " nodes");
+    }
   }
-  const NodeMask& given = *prompt.initial_foreground;
-  if (given.size() != static_cast<std::size_t>(graph.numNodes())) {
-    throw Error("segment: the initial foreground has " + std::to_string(given.size()) +
-                " entries for " + std::to_string(graph.numNodes()) + " nodes");
+  if (frustum.depth_reach > 0.0 && !prompt.boxes.empty()) {
+    auto timing = timer.stage("frustum");
+    foreground = withinDepthReach(graph.positions, foreground, prompt.boxes, frustum.depth_reach);
   }
-  return given;
+  return foreground;
 }
 
 }  // namespace
@@ -64,7 +72,7 @@ SegmentationResult GrabCutSolver::segment(const Prompt& prompt) const {
   const Parameters& p = parameters_;
   SegmentationResult result;
   StageTimer timer(result.timings, &listener_, &cancel_);
-  const NodeMask box_foreground = boxForeground(graph, prompt, timer);
+  const NodeMask box_foreground = boxForeground(graph, prompt, p.frustum, timer);
   result.initial_foreground = countSet(box_foreground);
   double link_length = 0.0;  // the surface's sampling distance: the unit of discs and bridges
   {

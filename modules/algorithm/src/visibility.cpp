@@ -8,57 +8,116 @@
 
 namespace grabcut3d {
 
-std::vector<std::uint8_t> visibleInBoxes(const std::vector<Eigen::Vector3d>& points,
-                                         const std::vector<std::uint8_t>& candidates,
-                                         const std::vector<BoxPrompt>& boxes, double thickness,
-                                         double points_per_cell) {
+namespace {
+
+void checkCandidates(const std::vector<Eigen::Vector3d>& points,
+                     const std::vector<std::uint8_t>& candidates, double points_per_cell) {
   if (candidates.size() != points.size()) {
     throw Error("visibility: " + std::to_string(candidates.size()) + " candidate flags for " +
                 std::to_string(points.size()) + " points");
   }
-  if (!(thickness >= 0.0) || !(points_per_cell > 0.0)) {
-    throw Error("visibility: thickness must be >= 0 and points_per_cell > 0");
-  }
+  if (!(points_per_cell > 0.0)) throw Error("visibility: points_per_cell must be > 0");
+}
+
+// What one box's camera sees of the candidates: each one's depth and the nearest candidate
+// depth in its cell of the box's depth buffer (infinity for candidates outside the box).
+struct DepthBuffer {
+  std::vector<double> depth;
+  std::vector<double> nearest;  // per point: its cell's nearest depth
+  std::size_t in_box = 0;
+};
+
+DepthBuffer depthBuffer(const std::vector<Eigen::Vector3d>& points,
+                        const std::vector<std::uint8_t>& candidates, const BoxPrompt& box,
+                        double points_per_cell) {
   const std::size_t n = points.size();
-  std::vector<std::uint8_t> visible(n, 0);
+  constexpr double kNone = std::numeric_limits<double>::infinity();
+  DepthBuffer buffer;
+  buffer.depth.assign(n, kNone);
+  buffer.nearest.assign(n, kNone);
+  std::vector<Eigen::Vector2d> pixel(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!candidates[i]) continue;
+    const Eigen::Vector3d c = box.camera.toCamera(points[i]);
+    if (!(c.z() > 0.0)) continue;
+    pixel[i] = box.camera.project(c);
+    if (!box.rect.contains(pixel[i])) continue;
+    buffer.depth[i] = c.z();
+    ++buffer.in_box;
+  }
+  if (buffer.in_box == 0) return buffer;
+  const double width = box.rect.u_max - box.rect.u_min + 1.0,
+               height = box.rect.v_max - box.rect.v_min + 1.0;
+  const double side = std::max(
+      1e-6, std::sqrt(width * height * points_per_cell / static_cast<double>(buffer.in_box)));
+  const auto columns = static_cast<std::int64_t>(std::ceil(width / side)),
+             rows = static_cast<std::int64_t>(std::ceil(height / side));
+  std::vector<double> nearest(static_cast<std::size_t>(columns * rows), kNone);
+  std::vector<std::int64_t> cell_of(n, -1);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (buffer.depth[i] == kNone) continue;
+    const auto u = std::clamp<std::int64_t>(
+        static_cast<std::int64_t>((pixel[i].x() - box.rect.u_min) / side), 0, columns - 1);
+    const auto v = std::clamp<std::int64_t>(
+        static_cast<std::int64_t>((pixel[i].y() - box.rect.v_min) / side), 0, rows - 1);
+    cell_of[i] = v * columns + u;
+    nearest[cell_of[i]] = std::min(nearest[cell_of[i]], buffer.depth[i]);
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (cell_of[i] >= 0) buffer.nearest[i] = nearest[cell_of[i]];
+  return buffer;
+}
+
+double median(std::vector<double> values) {
+  const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+  std::nth_element(values.begin(), middle, values.end());
+  return *middle;
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> visibleInBoxes(const std::vector<Eigen::Vector3d>& points,
+                                         const std::vector<std::uint8_t>& candidates,
+                                         const std::vector<BoxPrompt>& boxes, double thickness,
+                                         double points_per_cell) {
+  checkCandidates(points, candidates, points_per_cell);
+  if (!(thickness >= 0.0)) throw Error("visibility: thickness must be >= 0");
+  std::vector<std::uint8_t> visible(points.size(), 0);
   for (const BoxPrompt& box : boxes) {
-    // Cell index of every candidate in front of the camera and inside the rectangle.
-    std::vector<std::int64_t> cell_of(n, -1);
-    std::vector<double> depth(n, 0.0);
-    std::size_t in_box = 0;
-    std::vector<Eigen::Vector2d> pixel(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!candidates[i]) continue;
-      const Eigen::Vector3d c = box.camera.toCamera(points[i]);
-      if (!(c.z() > 0.0)) continue;
-      pixel[i] = box.camera.project(c);
-      if (!box.rect.contains(pixel[i])) continue;
-      depth[i] = c.z();
-      cell_of[i] = 0;
-      ++in_box;
-    }
-    if (in_box == 0) continue;
-    const double width = box.rect.u_max - box.rect.u_min + 1.0,
-                 height = box.rect.v_max - box.rect.v_min + 1.0;
-    const double side =
-        std::max(1e-6, std::sqrt(width * height * points_per_cell / static_cast<double>(in_box)));
-    const auto columns = static_cast<std::int64_t>(std::ceil(width / side)),
-               rows = static_cast<std::int64_t>(std::ceil(height / side));
-    std::vector<double> nearest(static_cast<std::size_t>(columns * rows),
-                                std::numeric_limits<double>::infinity());
-    for (std::size_t i = 0; i < n; ++i) {
-      if (cell_of[i] < 0) continue;
-      const auto u = std::clamp<std::int64_t>(
-          static_cast<std::int64_t>((pixel[i].x() - box.rect.u_min) / side), 0, columns - 1);
-      const auto v = std::clamp<std::int64_t>(
-          static_cast<std::int64_t>((pixel[i].y() - box.rect.v_min) / side), 0, rows - 1);
-      cell_of[i] = v * columns + u;
-      nearest[cell_of[i]] = std::min(nearest[cell_of[i]], depth[i]);
-    }
-    for (std::size_t i = 0; i < n; ++i)
-      if (cell_of[i] >= 0 && depth[i] <= nearest[cell_of[i]] + thickness) visible[i] = 1;
+    const DepthBuffer buffer = depthBuffer(points, candidates, box, points_per_cell);
+    for (std::size_t i = 0; i < points.size(); ++i)
+      if (std::isfinite(buffer.depth[i]) && buffer.depth[i] <= buffer.nearest[i] + thickness)
+        visible[i] = 1;
   }
   return visible;
+}
+
+double boxSizeAtDepth(const BoxPrompt& box, double depth) {
+  const double width = box.rect.u_max - box.rect.u_min + 1.0,
+               height = box.rect.v_max - box.rect.v_min + 1.0;
+  return depth * std::max(width / box.camera.fx, height / box.camera.fy);
+}
+
+std::vector<std::uint8_t> withinDepthReach(const std::vector<Eigen::Vector3d>& points,
+                                           const std::vector<std::uint8_t>& candidates,
+                                           const std::vector<BoxPrompt>& boxes, double reach,
+                                           double points_per_cell) {
+  checkCandidates(points, candidates, points_per_cell);
+  if (!(reach > 0.0)) throw Error("visibility: the depth reach must be > 0");
+  std::vector<std::uint8_t> kept = candidates;
+  for (const BoxPrompt& box : boxes) {
+    const DepthBuffer buffer = depthBuffer(points, candidates, box, points_per_cell);
+    if (buffer.in_box == 0) continue;
+    std::vector<double> seen;  // the depths of the surface the box's camera sees
+    seen.reserve(buffer.in_box);
+    for (std::size_t i = 0; i < points.size(); ++i)
+      if (std::isfinite(buffer.depth[i]) && buffer.depth[i] == buffer.nearest[i])
+        seen.push_back(buffer.depth[i]);
+    const double limit = reach * boxSizeAtDepth(box, median(std::move(seen)));
+    for (std::size_t i = 0; i < points.size(); ++i)
+      if (kept[i] && buffer.depth[i] > buffer.nearest[i] + limit) kept[i] = 0;
+  }
+  return kept;
 }
 
 std::vector<double> visibilityFactors(const std::vector<Eigen::Vector3d>& points,

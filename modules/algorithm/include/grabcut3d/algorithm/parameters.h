@@ -60,6 +60,13 @@ struct Parameters {
     double background_reach = 0.0;  ///< reach of a background click's evidence; 0: none
   };
 
+  /// The box's frustum, the initial F (visibility.h).
+  struct Frustum {
+    /// F keeps the frustum's nodes at most this times the box's size behind the nearest surface
+    /// a box's camera sees (withinDepthReach); 0: the whole frustum, as in the paper.
+    double depth_reach = 0.0;
+  };
+
   /// The box as a constraint on the refinement (refinement_guard.h).
   struct Guard {
     /// An iteration whose object spans less than this times the previous one's is refused; 0: off.
@@ -80,6 +87,7 @@ struct Parameters {
   };
 
   Energy energy;
+  Frustum frustum;
   NormalFilter normal_filter;
   BoxEdge box_edge;
   ComponentFilter component_filter;
