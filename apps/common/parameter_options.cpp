@@ -30,8 +30,8 @@ const std::vector<ParameterOption> kOptions = {
     {"hard-background-cost", GRABCUT3D_FIELD(energy.hard_background_cost),
      "K, the cost of the object label outside the boxes (inf: hard background)"},
     {"depth-reach", GRABCUT3D_FIELD(frustum.depth_reach),
-     "the box's frustum keeps what lies at most this times the box's size behind the surface "
-     "its camera sees (0: the whole frustum)"},
+     "the box's frustum keeps what lies at most this times the box's size behind the median "
+     "depth of the surface its camera sees (0: the whole frustum)"},
     {"normal-filter", GRABCUT3D_FIELD(normal_filter.iterations),
      "passes of the bilateral normal filter (0: off, the raw normals)"},
     {"normal-filter-sigma", GRABCUT3D_FIELD(normal_filter.sigma),

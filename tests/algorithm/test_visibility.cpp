@@ -72,9 +72,9 @@ TEST(Visibility, AnyBoxThatSeesAPointMakesItVisible) {
   EXPECT_THROW(visibleInBoxes(points, all, {}, -1.0), Error);
 }
 
-// The depth reach: the box frames a plate 0.4 wide at depth 1 (its rectangle 0.4 wide there);
-// what lies behind that plate is kept within reach x 0.4 and dropped beyond, what lies beside
-// it (nothing nearer in its cells) and outside the rectangle is never dropped.
+// The depth reach: the box frames a plate 0.4 wide at depth 1 (its rectangle 0.41 wide there);
+// what lies within reach x 0.41 behind the surface seen is kept, what lies farther is dropped,
+// and what lies outside the rectangle is never dropped.
 TEST(Visibility, TheDepthReachDropsWhatLiesFarBehindTheSurfaceSeen) {
   std::vector<Eigen::Vector3d> points;
   addPlate(points, 1.0, 0.0, 20, 0.02);  // 0..399: the plate seen, 0.4 wide
@@ -92,10 +92,10 @@ TEST(Visibility, TheDepthReachDropsWhatLiesFarBehindTheSurfaceSeen) {
   const std::vector<std::uint8_t> reach_1 = withinDepthReach(points, all, box, 1.0);
   EXPECT_EQ(count(reach_1, 0, 400), 400);
   EXPECT_EQ(count(reach_1, 400, 500), 100);  // 0.3 behind, within 0.41
-  EXPECT_LT(count(reach_1, 500, 600), 10);   // 1.0 behind: dropped but at the plate's rim
+  EXPECT_EQ(count(reach_1, 500, 600), 0);    // 1.0 behind
   EXPECT_TRUE(reach_1[600]);
   const std::vector<std::uint8_t> reach_half = withinDepthReach(points, all, box, 0.5);
-  EXPECT_LT(count(reach_half, 400, 500), 10);  // 0.3 behind, beyond 0.2
+  EXPECT_EQ(count(reach_half, 400, 500), 0);  // 0.3 behind, beyond 0.2
   const std::vector<std::uint8_t> reach_3 = withinDepthReach(points, all, box, 3.0);
   EXPECT_EQ(count(reach_3, 0, 601), 601);
   // Non-candidates stay out; a second box limits too (every box must see it near).

@@ -113,9 +113,10 @@ std::vector<std::uint8_t> withinDepthReach(const std::vector<Eigen::Vector3d>& p
     for (std::size_t i = 0; i < points.size(); ++i)
       if (std::isfinite(buffer.depth[i]) && buffer.depth[i] == buffer.nearest[i])
         seen.push_back(buffer.depth[i]);
-    const double limit = reach * boxSizeAtDepth(box, median(std::move(seen)));
+    const double seen_depth = median(std::move(seen));
+    const double far = seen_depth + reach * boxSizeAtDepth(box, seen_depth);
     for (std::size_t i = 0; i < points.size(); ++i)
-      if (kept[i] && buffer.depth[i] > buffer.nearest[i] + limit) kept[i] = 0;
+      if (kept[i] && std::isfinite(buffer.depth[i]) && buffer.depth[i] > far) kept[i] = 0;
   }
   return kept;
 }

@@ -62,8 +62,9 @@ struct Parameters {
 
   /// The box's frustum, the initial F (visibility.h).
   struct Frustum {
-    /// F keeps the frustum's nodes at most this times the box's size behind the nearest surface
-    /// a box's camera sees (withinDepthReach); 0: the whole frustum, as in the paper.
+    /// F keeps the frustum's nodes at most this times the box's size behind the median depth
+    /// of the surface a box's camera sees (withinDepthReach); 0: the whole frustum, as in the
+    /// paper.
     double depth_reach = 0.0;
   };
 

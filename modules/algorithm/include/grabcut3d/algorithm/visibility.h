@@ -30,12 +30,12 @@ std::vector<std::uint8_t> visibleInBoxes(const std::vector<Eigen::Vector3d>& poi
 double boxSizeAtDepth(const BoxPrompt& box, double depth);
 
 /// The frustum limited in depth by what the box's camera sees (Parameters::Frustum::depth_reach):
-/// the `candidates` that, in every box, lie at most `reach` times the box's size behind the
-/// nearest candidate of their cell (cells as in visibleInBoxes). The box's size is
-/// boxSizeAtDepth at the median depth of the surface seen: the user framed what they saw, and an
-/// object is about as deep as it is wide, so what lies far behind it (the far side of a model,
-/// a wall) is not the object. Candidates outside a box's rectangle are not limited by it.
-/// Throws grabcut3d::Error unless reach > 0.
+/// the `candidates` that, in every box, lie no farther than the median depth of the surface
+/// seen (the nearest candidate of each cell, cells as in visibleInBoxes) plus `reach` times the
+/// box's size there (boxSizeAtDepth). The user framed what they saw, and an object is about as
+/// deep as it is wide, so what lies far behind it (the far side of a model, a wall) is not the
+/// object: the viewer's `d` key, made automatic. Candidates outside a box's rectangle are not
+/// limited by it. Throws grabcut3d::Error unless reach > 0.
 std::vector<std::uint8_t> withinDepthReach(const std::vector<Eigen::Vector3d>& points,
                                            const std::vector<std::uint8_t>& candidates,
                                            const std::vector<BoxPrompt>& boxes, double reach,
