@@ -251,6 +251,15 @@ TEST(OrganizedFrame, EqualsTheWholeFramePathOnAGeneratedFrameWithAndWithoutColou
   frames.setParameters(colour);
   expectSameLabels(whole, frames, frame, box, {}, "generated, colour");
   EXPECT_TRUE(frames.getResult().segmentation.colour_active);
+  // The depth reach limits F the same way in both (the organized path gives F, the mesh path
+  // the box): the wall behind the object leaves F.
+  const std::int64_t whole_frustum = frames.getResult().segmentation.initial_foreground;
+  Parameters reach;
+  reach.frustum.depth_reach = 0.25;
+  whole.setParameters(reach);
+  frames.setParameters(reach);
+  expectSameLabels(whole, frames, frame, box, {}, "generated, depth reach");
+  EXPECT_LT(frames.getResult().segmentation.initial_foreground, whole_frustum);
 }
 
 TEST(OrganizedFrame, AFiniteBackgroundCostCutsTheWholeFrameAsTheMeshPathDoes) {

@@ -256,14 +256,12 @@ const OrganizedFrameResult& OrganizedFrameSegmenter::segment(
   const std::int32_t num_window_faces = grid.numFaces();
   b.in_f.assign(std::size_t(num_window_faces), 0);
   b.marks.assign(grid.points.size(), 0);
-  std::int64_t in_frustum = 0;
   for (std::int32_t f = 0; f < num_window_faces; ++f) {
     const Eigen::Vector3d centroid = detail::polygonCentroid(3, [&](std::int64_t k) {
       return Eigen::Vector3d(grid.points[grid.corner(f, int(k))].cast<double>());
     });
     if (!box.contains(centroid)) continue;
     b.in_f[f] = 1;
-    ++in_frustum;
     for (int k = 0; k < 3; ++k) b.marks[grid.corner(f, k)] = 1;
   }
   GridMesh& region = b.region;
@@ -314,7 +312,6 @@ const OrganizedFrameResult& OrganizedFrameSegmenter::segment(
                        .segment(Prompt::ofForeground(b.foreground, std::vector<BoxPrompt>{box}));
     cut_stage.stop();
   }
-  segmentation.initial_foreground = in_frustum;
 
   // The mask: a pixel is object when at least half of its faces are (vertexMaskFromFaces).
   // Every face of an object pixel lies in the window (the object is in F, F's quads are a

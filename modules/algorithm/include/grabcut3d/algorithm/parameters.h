@@ -64,7 +64,7 @@ struct Parameters {
   struct Frustum {
     /// F keeps the frustum's nodes at most this times the box's size behind the median depth
     /// of the surface a box's camera sees (withinDepthReach); 0: the whole frustum, as in the
-    /// paper.
+    /// paper. Off by default: it cuts objects deeper than the box is wide (docs/parameters.md).
     double depth_reach = 0.0;
   };
 
