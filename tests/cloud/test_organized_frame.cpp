@@ -328,6 +328,43 @@ std::string errorOf(const std::function<void()>& run) {
   return "";
 }
 
+// Object seeds (an ObjectFollower's evidence): pixels the box's cut leaves background become
+// object when seeded; no seed at all is the cut without seeds; a mask of the wrong size is an
+// error.
+TEST(OrganizedFrame, ObjectSeedsAreObjectAndNoSeedsChangeNothing) {
+  PixelRect rect;
+  const Frame frame = generatedFrame(rect);
+  const BoxPrompt box = pixelBox(kinectCamera(), rect);
+  const auto view = OrganizedFrameSegmenter::viewOf(frame);
+  OrganizedFrameSegmenter segmenter;
+  const std::vector<std::uint8_t> plain = segmenter.segment(view, box, {}).mask;
+  EXPECT_EQ(segmenter.getResult().object_seeds, 0);
+  const std::vector<std::uint8_t> none(frame.size(), 0);
+  EXPECT_EQ(segmenter.segment(view, box, {}, none).mask, plain);
+  // Seeds on a 4-pixel grid over background pixels of the box's lower quarter (the floor).
+  std::vector<std::uint8_t> seeds(frame.size(), 0);
+  std::vector<std::size_t> seeded;
+  const int W = int(frame.width);
+  for (int v = int(rect.v_max) - int((rect.v_max - rect.v_min) / 4); v < int(rect.v_max); v += 4) {
+    for (int u = int(rect.u_min) + 4; u < int(rect.u_max) - 4 && seeded.size() < 40; u += 4) {
+      const std::size_t i = std::size_t(v) * W + u;
+      if (plain[i] || !std::isfinite(frame[i].z)) continue;
+      seeds[i] = 1;
+      seeded.push_back(i);
+    }
+  }
+  ASSERT_GE(seeded.size(), 10u);
+  const OrganizedFrameResult& result = segmenter.segment(view, box, {}, seeds);
+  EXPECT_EQ(result.object_seeds, std::int64_t(seeded.size()));
+  std::size_t object = 0;
+  for (std::size_t i : seeded) object += result.mask[i];
+  EXPECT_GE(2 * object, seeded.size());  // a seeded face and its disc make most pixels object
+  EXPECT_NE(errorOf([&] {
+              segmenter.segment(view, box, {}, {1, 0});
+            }).find("the seed mask has 2 entries"),
+            std::string::npos);
+}
+
 TEST(OrganizedFrame, BadRectanglesAndFramesAreNamedErrors) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
   Frame frame(640, 480);

@@ -65,6 +65,7 @@ struct OrganizedFrameSegmenter::Buffers {
   std::shared_ptr<SurfaceGraph> graph = std::make_shared<SurfaceGraph>();
   GridFaceGraphBuilder builder;
   std::vector<std::int32_t> object_count, face_count;  // per window pixel
+  std::vector<ClickSeed> clicks;                       // the seeds, one region face each
 };
 
 OrganizedFrameSegmenter::OrganizedFrameSegmenter() : buffers_(std::make_unique<Buffers>()) {}
@@ -82,7 +83,8 @@ void OrganizedFrameSegmenter::setParameters(const Parameters& parameters) {
 }
 
 const OrganizedFrameResult& OrganizedFrameSegmenter::segment(
-    const FrameView& frame, const BoxPrompt& box, const std::vector<std::uint8_t>& valid) {
+    const FrameView& frame, const BoxPrompt& box, const std::vector<std::uint8_t>& valid,
+    const std::vector<std::uint8_t>& seeds) {
   const std::string where = "organized frame: ";
   if (frame.height < 2 || frame.width < 2)
     throw Error(where + "the cloud is not organized (" + std::to_string(frame.width) + " x " +
@@ -92,6 +94,9 @@ const OrganizedFrameResult& OrganizedFrameSegmenter::segment(
   const std::size_t n = std::size_t(W) * std::size_t(H);
   if (!valid.empty() && valid.size() != n)
     throw Error(where + "the validity mask has " + std::to_string(valid.size()) + " entries for " +
+                std::to_string(n) + " pixels");
+  if (!seeds.empty() && seeds.size() != n)
+    throw Error(where + "the seed mask has " + std::to_string(seeds.size()) + " entries for " +
                 std::to_string(n) + " pixels");
   try {
     validateBoxPrompt(box);
@@ -282,6 +287,21 @@ const OrganizedFrameResult& OrganizedFrameSegmenter::segment(
     b.foreground.push_back(b.in_f[f]);
   }
   result.region_faces = region.numFaces();
+  // Each seed pixel: the first region face that has it as a corner (marks reused: 2 = taken).
+  b.clicks.clear();
+  if (!seeds.empty()) {
+    for (std::int32_t f = 0; f < region.numFaces(); ++f) {
+      for (int k = 0; k < 3; ++k) {
+        const std::int32_t c = region.corner(f, k);
+        const std::size_t i = std::size_t(w.v_begin + c / region.width) * W +
+                              std::size_t(w.u_begin + c % region.width);
+        if (!seeds[i] || b.marks[c] == 2) continue;
+        b.marks[c] = 2;
+        b.clicks.push_back({f, true});
+      }
+    }
+  }
+  result.object_seeds = std::int64_t(b.clicks.size());
   region_stage.stop();
 
   SegmentationResult& segmentation = result.segmentation;
@@ -310,8 +330,9 @@ const OrganizedFrameResult& OrganizedFrameSegmenter::segment(
     }
     graph_stage.stop();
     auto cut_stage = timer.stage("cut");
-    segmentation = GrabCutSolver(b.graph, parameters_)
-                       .segment(Prompt::ofForeground(b.foreground, std::vector<BoxPrompt>{box}));
+    segmentation =
+        GrabCutSolver(b.graph, parameters_)
+            .segment(Prompt::ofForeground(b.foreground, std::vector<BoxPrompt>{box}, b.clicks));
     cut_stage.stop();
   }
   segmentation.initial_foreground = in_frustum;

@@ -33,6 +33,7 @@ struct PixelWindow {
 ///   whole_frame       true when the window check failed and the whole frame was meshed
 ///   window_faces      faces of the window's mesh
 ///   region_faces      the graph's nodes: F and its one-ring
+///   object_seeds      the seed pixels that became object clicks (a region face each)
 ///   segmentation      the solver's record; labels per region face, initial_foreground = |F|
 ///   timings           seconds per stage: "mesh" (the window's triangles), "region" (F and the
 ///                     ring), "graph", "cut" (the solver), "mask"
@@ -43,6 +44,7 @@ struct OrganizedFrameResult {
   bool whole_frame = false;
   std::int64_t window_faces = 0;
   std::int64_t region_faces = 0;
+  std::int64_t object_seeds = 0;
   SegmentationResult segmentation;
   StageTimings timings;
 };
@@ -112,8 +114,13 @@ class OrganizedFrameSegmenter {
     std::size_t stride = 0;
     int width = 0, height = 0;
   };
+  /// `seeds`: empty, or one entry per pixel, 1 where the pixel is known to be the object (an
+  /// ObjectFollower's evidence): a region face with that pixel as a corner becomes an object
+  /// click (Prompt::clicks: a hard constraint whose disc joins F, and whose part the component
+  /// filter keeps). Each seed costs a disc search over the graph, so seeds should be sparse.
   const OrganizedFrameResult& segment(const FrameView& frame, const BoxPrompt& box,
-                                      const std::vector<std::uint8_t>& valid);
+                                      const std::vector<std::uint8_t>& valid,
+                                      const std::vector<std::uint8_t>& seeds = {});
   /// The view of a PCL cloud's points (and colours, when PointT has them).
   template <typename PointT>
   static FrameView viewOf(const pcl::PointCloud<PointT>& frame);
