@@ -193,6 +193,7 @@ FrameResult processFrame(std::size_t index, const std::string& file, const Frame
       {"whole_frame", result.whole_frame},
       {"window_faces", result.window_faces},
       {"region_faces", result.region_faces},
+      {"object_seeds", result.object_seeds},
       {"faces_in_box", segmentation.initial_foreground},
       {"object_faces", segmentation.object_nodes},
       {"object_points", object_indices.size()},
@@ -252,7 +253,16 @@ int runCapture(const std::vector<std::string>& arguments) {
       "follow-min-kept", po::value(&follow_parameters.min_kept)->default_value(0.5, "0.5"),
       "a cut is the object when this share of its points lie near its last points")(
       "follow-reach", po::value(&follow_parameters.reach)->default_value(0.25, "0.25"),
-      "near: within this many object radii (voxels of that size)");
+      "near: within this many object radii (voxels of that size)")(
+      "follow-seeds", po::value(&follow_parameters.seed_reach)->default_value(0.0, "0"),
+      "points within this many object radii of its last inner points are object seeds; 0: none")(
+      "follow-seed-core", po::value(&follow_parameters.seed_core)->default_value(0.6, "0.6"),
+      "seeds only from points within this many object radii of its centre")(
+      "follow-whole-view", po::value(&follow_parameters.whole_view)->default_value(0.9, "0.9"),
+      "after a view smaller than this share of the largest, the box covers the last whole view; "
+      "0: off")("follow-refuse-fallback",
+                po::value(&follow_parameters.refuse_fallback)->default_value(true, "true"),
+                "a cut the solver answered with the box's region (its fallback) is not the object");
   options.add(follow_options);
   // A capture has no clicks: every parameter but theirs.
   po::options_description parameter_options("parameters (docs/parameters.md)");

@@ -50,10 +50,17 @@ class VoxelSet {
   std::unordered_set<std::int64_t> keys_;
 };
 
+// Seeds: one pixel in kSeedSpacing per row and column (each seed is an object click, which
+// costs a disc search over the graph); from the object's points at least kSeedInset pixels
+// inside its outline (its rim, where it meets the floor or an occluder, seeds nothing).
+constexpr int kSeedSpacing = 4;
+constexpr int kSeedInset = 4;
+
 }  // namespace
 
 struct ObjectFollower::Evidence {
   VoxelSet voxels;
+  VoxelSet inner;  // the last inner points, voxels such that "near" is within seed_reach
 };
 
 ObjectFollower::ObjectFollower(const PixelRect& first_rect, const Parameters& parameters,
@@ -66,6 +73,11 @@ ObjectFollower::ObjectFollower(const PixelRect& first_rect, const Parameters& pa
   require(follow.gate_margin >= 0.0, "gate_margin must be >= 0");
   require(follow.min_kept >= 0.0 && follow.min_kept <= 1.0, "min_kept must lie in [0, 1]");
   require(follow.reach > 0.0 && std::isfinite(follow.reach), "reach must be > 0 and finite");
+  require(follow.seed_core > 0.0 && std::isfinite(follow.seed_core),
+          "seed_core must be > 0 and finite");
+  require(follow.whole_view >= 0.0 && follow.whole_view <= 1.0, "whole_view must lie in [0, 1]");
+  require(follow.seed_reach >= 0.0 && std::isfinite(follow.seed_reach),
+          "seed_reach must be >= 0 and finite");
   segmenter_.setParameters(parameters);
 }
 
@@ -111,19 +123,32 @@ const FollowStep& ObjectFollower::next(const OrganizedFrameSegmenter::FrameView&
       reason = "no point in the box lies near the object as last seen";
       break;
     }
-    step.cut = segmenter_.segment(frame, step.box, gate_);
+    seeds_.clear();
+    if (follow_.seed_reach > 0.0 && !inner_points_.empty()) {
+      seeds_.assign(n, 0);
+      for (std::size_t i = 0; i < n; ++i) {
+        const std::size_t u = i % std::size_t(frame.width), v = i / std::size_t(frame.width);
+        if (!gate_[i] || u % kSeedSpacing || v % kSeedSpacing) continue;
+        seeds_[i] = evidence_->inner.near(pointOf(frame, i));
+      }
+    }
+    step.cut = segmenter_.segment(frame, step.box, gate_, seeds_);
     std::size_t object = 0, kept = 0;
     for (std::size_t i = 0; i < n; ++i) {
       if (!step.cut.mask[i]) continue;
       ++object;
       kept += near_last(pointOf(frame, i));
     }
-    if (object > 0 && double(kept) >= follow_.min_kept * double(object)) {
+    // The solver's fallback for a box its cut left empty is the box's region: for a box made
+    // from the object's last pixels, that is the neighbours and the floor around where it was.
+    const bool fell_back =
+        follow_.refuse_fallback && step.cut.segmentation.fallback.rfind("empty: ", 0) == 0;
+    if (object > 0 && !fell_back && double(kept) >= follow_.min_kept * double(object)) {
       ++frames_;
       remember(frame, camera);
       return step;
     }
-    reason = object == 0
+    reason = object == 0 || fell_back
                  ? "the cut found no object in the box"
                  : "the cut lies away from the object as last seen (" + std::to_string(kept) +
                        " of " + std::to_string(object) + " points near it)";
@@ -158,6 +183,29 @@ void ObjectFollower::remember(const OrganizedFrameSegmenter::FrameView& frame,
   radius_ = 0.0f;
   for (const Eigen::Vector3f& p : object_points_) radius_ = std::max(radius_, (p - centre_).norm());
   evidence_->voxels.assign(object_points_, float(follow_.reach) * std::max(radius_, 1e-6f));
+  if (follow_.seed_reach > 0.0) {
+    // Inner: the pixels kSeedInset away along both axes are object too. A VoxelSet's "near" is
+    // at most 2 sqrt(3) cells, so cells of seed_reach / (2 sqrt(3)) radii keep seeds within it.
+    inner_points_.clear();
+    const int W = frame.width, H = frame.height;
+    auto object = [&](int u, int v) {
+      return u >= 0 && v >= 0 && u < W && v < H && mask[std::size_t(v) * W + u];
+    };
+    for (std::size_t i = 0; i < mask.size(); ++i) {
+      const int u = int(i % std::size_t(W)), v = int(i / std::size_t(W));
+      if (mask[i] && object(u - kSeedInset, v) && object(u + kSeedInset, v) &&
+          object(u, v - kSeedInset) && object(u, v + kSeedInset) &&
+          (pointOf(frame, i) - centre_).norm() <= follow_.seed_core * radius_)
+        inner_points_.push_back(pointOf(frame, i));
+    }
+    evidence_->inner.assign(inner_points_, float(follow_.seed_reach / (2.0 * std::sqrt(3.0))) *
+                                               std::max(radius_, 1e-6f));
+  }
+  // Whole: about as large as the object has been seen (a view much larger took a neighbour).
+  const bool first = size_ == 0.0f;
+  const bool whole =
+      first || (radius_ >= follow_.whole_view * size_ && follow_.whole_view * radius_ <= size_);
+  const bool partial = !first && radius_ < follow_.whole_view * size_;
   size_ = std::max(size_, radius_);
   // The margin is a share of the object's size as known (its widest view, in metres), not only
   // as visible now: an object coming out from behind another grows faster than its visible part.
@@ -168,7 +216,18 @@ void ObjectFollower::remember(const OrganizedFrameSegmenter::FrameView& frame,
       follow_.box_margin * std::max(double(u_max - u_min + 1), width_ * camera.fx / z);
   const double dv =
       follow_.box_margin * std::max(double(v_max - v_min + 1), height_ * camera.fy / z);
-  rect_ = clipToImage({u_min - du, v_min - dv, u_max + du, v_max + dv}, camera);
+  // A part of the object out of view now (coming back from behind another, or leaving) is
+  // where the whole object last was: a box of the visible part alone would cut it tight, the
+  // cut in a tight box keeps only the part (the refinement collapses there) and the box would
+  // grow back by its margin a frame.
+  double u0 = u_min, v0 = v_min, u1 = u_max, v1 = v_max;
+  if (follow_.whole_view > 0.0 && whole) {
+    whole_rect_ = {u0, v0, u1, v1};
+  } else if (follow_.whole_view > 0.0 && partial && whole_rect_.u_max >= whole_rect_.u_min) {
+    u0 = std::min(u0, whole_rect_.u_min), v0 = std::min(v0, whole_rect_.v_min);
+    u1 = std::max(u1, whole_rect_.u_max), v1 = std::max(v1, whole_rect_.v_max);
+  }
+  rect_ = clipToImage({u0 - du, v0 - dv, u1 + du, v1 + dv}, camera);
 }
 
 }  // namespace grabcut3d

@@ -24,11 +24,26 @@ namespace grabcut3d {
 ///   min_kept      a cut is the object when at least this fraction of its points lie within
 ///                 `reach` of the object's last points; else the object is hidden in this frame
 ///   reach         in units of the object's radius
+///   seed_reach    object seeds: a frame's point within this many object radii of the object's
+///                 last inner points (those a few pixels inside its outline, away from the floor
+///                 it stands on) is an object click of the cut, on a sparse grid of pixels;
+///                 0: no seeds
+///   seed_core     seeds come only from inner points within this many radii of the object's
+///                 centre: its core, away from its rim where it meets the floor
+///   whole_view    a view of the object whose radius is at least this share of the largest
+///                 seen is whole; the box after a partial view (a part hidden or out of view)
+///                 covers the pixels of the last whole view too, enlarged as the rest; 0: off
+///   refuse_fallback  a cut that left the box empty, answered by the solver's fallback (the
+///                 box's region, SegmentationResult::fallback "empty: ..."), is not the object
 struct FollowParameters {
   double box_margin = 0.15;
   double gate_margin = 1.0;
   double min_kept = 0.5;
   double reach = 0.25;
+  double seed_reach = 0.0;
+  double seed_core = 0.6;
+  double whole_view = 0.9;
+  bool refuse_fallback = true;
 };
 
 /// What one frame gave.
@@ -52,7 +67,10 @@ struct FollowStep {
 ///   passes in front, or the floor it stands on beyond its reach, cannot take its place;
 /// - a cut whose points are mostly far from the object's last points is not the object
 ///   (min_kept, reach): the object is hidden, and is looked for again in the next frames with the
-///   box and points it had when last seen.
+///   box and points it had when last seen;
+/// - (seed_reach) where the frame's points lie on its last inner points, they are object seeds
+///   of the cut (OrganizedFrameSegmenter's `seeds`), so the part still in view stays the object
+///   and the cut has only to decide the rest.
 /// Buffers are kept from frame to frame. Errors (grabcut3d::Error): those of
 /// OrganizedFrameSegmenter; the first frame's box must hold a valid pixel.
 class ObjectFollower {
@@ -79,6 +97,7 @@ class ObjectFollower {
   FollowParameters follow_;
   OrganizedFrameSegmenter segmenter_;
   PixelRect rect_;
+  PixelRect whole_rect_{0, 0, -1, -1};  // the pixels of the last whole view; empty: none yet
   std::vector<Eigen::Vector3f> object_points_;
   Eigen::Vector3f centre_ = Eigen::Vector3f::Zero();
   float radius_ = 0.0f;  // of the object as last seen
@@ -86,6 +105,8 @@ class ObjectFollower {
   double width_ = 0.0, height_ = 0.0;  // the widest and tallest pixel extents seen, in metres
   std::unique_ptr<Evidence> evidence_;
   std::vector<std::uint8_t> gate_;
+  std::vector<std::uint8_t> seeds_;
+  std::vector<Eigen::Vector3f> inner_points_;
   std::size_t frames_ = 0;
   FollowStep step_;
 };
