@@ -72,15 +72,22 @@ mesh_stream() {
   $CV --baseline grabcut3d out/synthetic_ablation/cases.csv > out/synthetic_ablation/folds.md
   # 3. corrective clicks
   "$E" --suite synthetic --data data/synthetic --out out/synthetic_clicks --methods none --clicks 5
-  # 4. following object 1 through generated 100-frame recordings: learn seeds 1-5, test 6-9
+  # 4. following object 1 through generated 100-frame recordings (docs/evaluation.md): learn
+  # seeds 1-9 (the rules against their off-switches, object seeds, the old rule), the
+  # parameters tried on seeds 1-5, then test seeds 10-13
   mkdir -p out/follow
+  local old="old: --follow-gate 1e9 --follow-min-kept 0 --follow-whole-view 0 --follow-refuse-fallback false"
+  python3 scripts/follow_recordings.py --cli "$build/apps/cli/grabcut3d" --work data/follow \
+    --seeds 1,2,3,4,5,6,7,8,9 --variant "whole_view_0: --follow-whole-view 0" \
+    --variant "refuse_fallback_off: --follow-refuse-fallback false" \
+    --variant "seeds_0.1: --follow-seeds 0.1" --variant "$old" > out/follow/learn.md
   python3 scripts/follow_recordings.py --cli "$build/apps/cli/grabcut3d" --work data/follow \
     --seeds 1,2,3,4,5 --variant "gate_0.5: --follow-gate 0.5" --variant "gate_2: --follow-gate 2" \
     --variant "margin_0.1: --follow-box-margin 0.1" --variant "margin_0.25: --follow-box-margin 0.25" \
     --variant "reach_0.15: --follow-reach 0.15" --variant "reach_0.5: --follow-reach 0.5" \
-    --variant "kept_0.3: --follow-min-kept 0.3" > out/follow/learn.md
+    --variant "kept_0.3: --follow-min-kept 0.3" > out/follow/rules.md
   python3 scripts/follow_recordings.py --cli "$build/apps/cli/grabcut3d" --work data/follow \
-    --seeds 6,7,8,9 > out/follow/test.md
+    --seeds 10,11,12,13 --variant "$old" > out/follow/test.md
 }
 
 if [ "${GRABCUT3D_EVAL_STREAMS:-2}" -ge 2 ]; then
@@ -101,4 +108,4 @@ awk -F, '$4 == "grabcut3d" && $5 == "box" { print $6, $1 }' out/osd/cases.csv | 
   > out/osd_worst.log 2>&1
 echo "evaluate.sh: tables in out/{osd,synthetic,psb}/summary.md, per-fold tables in out/*/folds*.md," \
   "the ablation and the rules in out/*_ablation, clicks in out/*_clicks/clicks.md, following in" \
-  "out/follow/{learn,test}.md"
+  "out/follow/{learn,rules,test}.md"
