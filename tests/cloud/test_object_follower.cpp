@@ -1,7 +1,9 @@
 // Following an object through organized frames (object_follower.h): on a generated recording
 // whose camera turns about the object until a nearer object hides it and then shows it again,
 // the follower reports it hidden while it is, takes no other object for it, and finds it again;
-// its first frame is the organized segmenter's cut; the same frames give the same masks.
+// its first frame is the organized segmenter's cut; the same frames give the same masks; an
+// object coming back partly from behind a nearer one is found whole within a frame or two (the
+// box covers its last whole view).
 
 #include <algorithm>
 #include <cmath>
@@ -19,22 +21,30 @@ namespace {
 
 using Frame = pcl::PointCloud<pcl::PointXYZRGBA>;
 
-/// `grabcut3d generate --frames N`'s recording (its default scene, seed 1): object 1 seen by its
-/// box camera turned about it by 4 degrees a frame. Object 2, nearer, hides it wholly from
-/// frame 38 to 53.
+/// `grabcut3d generate --frames N --seed S`'s recording (its default scene): object 1 seen by its
+/// box camera turned about it by 4 degrees a frame. Seed 1: object 2, nearer, hides it wholly
+/// from frame 38 to 53. Seed 6: a nearer object hides its body (not its lid) from frame 52 and
+/// shows it again from 55 to 64.
 struct Recording {
-  SyntheticScene scene = generateSyntheticScene(SyntheticSceneSpec{});
+  explicit Recording(std::uint32_t seed = 1) : seed(seed), scene(sceneOf(seed)) {}
+  static SyntheticScene sceneOf(std::uint32_t seed) {
+    SyntheticSceneSpec spec;
+    spec.seed = seed;
+    return generateSyntheticScene(spec);
+  }
+  std::uint32_t seed;
+  SyntheticScene scene;
   struct View {
     Frame cloud;
     std::vector<std::uint8_t> truth;  // per pixel: object 1
-    PinholeCamera camera;  // the sensor's: the cloud is in its coordinates
+    PinholeCamera camera;             // the sensor's: the cloud is in its coordinates
   };
   View frame(int k) const {
     const SyntheticObject& target = scene.objects.front();
     View view;
     const PinholeCamera orbit =
         orbitCamera(target.loose_box.camera, target.centre, k * 4.0 * M_PI / 180.0);
-    const SyntheticFrame rendered = renderSyntheticFrame(scene, orbit, 1.0, 1 + k);
+    const SyntheticFrame rendered = renderSyntheticFrame(scene, orbit, 1.0, seed + k);
     view.camera = orbit;
     view.camera.world_to_camera.setIdentity();
     view.cloud = syntheticFrameCloud(rendered);
@@ -95,6 +105,40 @@ TEST(ObjectFollower, AnObjectHiddenByANearerOneIsReportedHiddenAndFoundAgain) {
   EXPECT_LE(found_again, 56);
 }
 
+// Without the whole view (whole_view 0) the box is the lid's plus a margin, the cut in it keeps
+// little more than the lid, and the box grows back by its margin a frame: 0.38-0.58 for nine
+// frames (docs/evaluation.md).
+TEST(ObjectFollower, AnObjectComingBackPartlyFromBehindANearerOneIsFoundWhole) {
+  const Recording recording(6);
+  std::vector<Recording::View> views;
+  for (int k = 46; k <= 64; ++k) views.push_back(recording.frame(k));
+  auto follow = [&](double whole_view) {
+    FollowParameters parameters;
+    parameters.whole_view = whole_view;
+    ObjectFollower follower(userRect(views.front()), Parameters{}, parameters);
+    std::vector<double> ious;
+    for (const auto& view : views) {
+      const FollowStep& step = follower.next(view.cloud, view.camera);
+      EXPECT_FALSE(step.hidden) << step.reason;
+      ious.push_back(iou(step.cut.mask, view.truth));
+    }
+    return ious;
+  };
+  const std::vector<double> whole = follow(FollowParameters{}.whole_view);
+  const std::vector<double> part = follow(0.0);
+  double whole_sum = 0.0, part_sum = 0.0;
+  for (std::size_t j = 0; j < views.size(); ++j) {
+    const int k = 46 + int(j);
+    SCOPED_TRACE("frame " + std::to_string(k) + ": " + std::to_string(count(views[j].truth)) +
+                 " object pixels, IoU " + std::to_string(whole[j]) + " (without the whole view " +
+                 std::to_string(part[j]) + ")");
+    // Frames 56-64: the body back in view (frame 55 still cuts the lid's box).
+    if (k >= 57) EXPECT_GE(whole[j], 0.85);
+    if (k >= 56) whole_sum += whole[j], part_sum += part[j];
+  }
+  EXPECT_GT(whole_sum, part_sum + 2.0);  // nine frames: more than 0.2 a frame better
+}
+
 TEST(ObjectFollower, TheFirstFrameIsTheSegmentersCutAndTheSameFramesGiveTheSameMasks) {
   const Recording recording;
   const std::vector<Recording::View> views = {recording.frame(0), recording.frame(1),
@@ -137,6 +181,12 @@ TEST(ObjectFollower, BadParametersAndBadFirstBoxesAreNamedErrors) {
   follow = {};
   follow.gate_margin = std::nan("");
   refused(follow, "gate_margin");
+  follow = {};
+  follow.whole_view = 1.5;
+  refused(follow, "whole_view");
+  follow = {};
+  follow.seed_reach = -1.0;
+  refused(follow, "seed_reach");
 
   const Recording recording;
   const Recording::View view = recording.frame(0);

@@ -355,7 +355,9 @@ TEST(OrganizedFrame, ObjectSeedsAreObjectAndNoSeedsChangeNothing) {
   }
   ASSERT_GE(seeded.size(), 10u);
   const OrganizedFrameResult& result = segmenter.segment(view, box, {}, seeds);
-  EXPECT_EQ(result.object_seeds, std::int64_t(seeded.size()));
+  // A seed pixel that no region face uses (its faces shadowed) seeds nothing.
+  EXPECT_LE(result.object_seeds, std::int64_t(seeded.size()));
+  EXPECT_GE(10 * result.object_seeds, 9 * std::int64_t(seeded.size()));
   std::size_t object = 0;
   for (std::size_t i : seeded) object += result.mask[i];
   EXPECT_GE(2 * object, seeded.size());  // a seeded face and its disc make most pixels object
