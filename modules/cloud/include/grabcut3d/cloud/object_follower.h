@@ -31,8 +31,9 @@ namespace grabcut3d {
 ///   seed_core     seeds come only from inner points within this many radii of the object's
 ///                 centre: its core, away from its rim where it meets the floor
 ///   whole_view    a view of the object whose radius is at least this share of the largest
-///                 seen is whole; the box after a partial view (a part hidden or out of view)
-///                 covers the pixels of the last whole view too, enlarged as the rest; 0: off
+///                 seen (and not more than its 1 / whole_view) is whole; the box after a
+///                 smaller, partial view (a part hidden or out of view) covers the pixels of the
+///                 last whole view too, enlarged as the rest; 0: off
 ///   refuse_fallback  a cut that left the box empty, answered by the solver's fallback (the
 ///                 box's region, SegmentationResult::fallback "empty: ..."), is not the object
 struct FollowParameters {
@@ -62,15 +63,18 @@ struct FollowStep {
 /// Follows one object through the organized frames of a recording, the box of the first frame
 /// given by the user. Each frame is cut by OrganizedFrameSegmenter; the object as last seen is
 /// the evidence for the next frame:
-/// - the box is its pixels' bounding rectangle, enlarged (box_margin);
+/// - the box is its pixels' bounding rectangle, enlarged (box_margin); after a partial view, the
+///   last whole view's pixels too (whole_view), since a cut in a box the visible part fills
+///   keeps only that part;
 /// - points far from it in 3D (gate_margin) are left out of the cut, so a nearer object that
 ///   passes in front, or the floor it stands on beyond its reach, cannot take its place;
-/// - a cut whose points are mostly far from the object's last points is not the object
-///   (min_kept, reach): the object is hidden, and is looked for again in the next frames with the
-///   box and points it had when last seen;
-/// - (seed_reach) where the frame's points lie on its last inner points, they are object seeds
-///   of the cut (OrganizedFrameSegmenter's `seeds`), so the part still in view stays the object
-///   and the cut has only to decide the rest.
+/// - a cut whose points are mostly far from the object's last points (min_kept, reach), or one
+///   the solver answered with its fallback (refuse_fallback), is not the object: the object is
+///   hidden, and is looked for again in the next frames with the box and points it had when last
+///   seen;
+/// - (seed_reach, off by default: seeds lock a wrong cut in, docs/evaluation.md) where the
+///   frame's points lie on its last inner points, they are object seeds of the cut
+///   (OrganizedFrameSegmenter's `seeds`).
 /// Buffers are kept from frame to frame. Errors (grabcut3d::Error): those of
 /// OrganizedFrameSegmenter; the first frame's box must hold a valid pixel.
 class ObjectFollower {
