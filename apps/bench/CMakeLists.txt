@@ -10,6 +10,7 @@ add_executable(grabcut3d_bench
   flow_compare.cpp
   frames.cpp
   measure.cpp
+  normal_filter_bench.cpp
   oni_playback.cpp
   ply_load.cpp
   report.cpp

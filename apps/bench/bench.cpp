@@ -15,6 +15,7 @@
 #include "commands.h"
 #include "flow_compare.h"
 #include "frames.h"
+#include "normal_filter_bench.h"
 #include "grabcut3d/algorithm/error.h"
 #include "oni_playback.h"
 #include "ply_load.h"
@@ -141,6 +142,26 @@ int runFrames(const std::vector<std::string>& arguments) {
   return benchFrames(folder, repeat, max_frames, out) ? 0 : 1;
 }
 
+int runNormalFilter(const std::vector<std::string>& arguments) {
+  std::string sizes = "10k,20k,50k,200k,1M", out = "bench_out";
+  int repeat = 5;
+  po::options_description options(
+      "usage: grabcut3d_bench normal-filter [--sizes LIST] [--repeat N] [--out DIR]\n\nThe "
+      "normal filter (64 passes) on the face graph of a generated scene of each size, on one\n"
+      "thread and on two, interleaved; medians and their ratio go to DIR/normal_filter.md.\n"
+      "Exits 1 if the two give different normals.\n\noptions");
+  options.add_options()("help,h", "show this help")(
+      "sizes", po::value(&sizes)->default_value(sizes), "scene sizes in faces (k, M)")(
+      "repeat", po::value(&repeat)->default_value(repeat), "runs per size and thread count")(
+      "out", po::value(&out)->default_value(out), "output folder");
+  if (!apps::parseArguments(options, arguments)) return 0;
+  if (repeat < 1) throw Error("--repeat must be at least 1");
+  std::vector<std::int64_t> faces;
+  for (const Size& size : parseSizes(sizes, "--sizes")) faces.push_back(size.faces);
+  std::filesystem::create_directories(out);
+  return benchNormalFilter(faces, repeat, out) ? 0 : 1;
+}
+
 int runClouds(const std::vector<std::string>& arguments) {
   std::string folder = "../shared/datasets/osd", out = "bench_out";
   int max_frames = 0;
@@ -181,6 +202,7 @@ int main(int argc, char** argv) {
         runFrames},
        {"clouds",
         "OSD frames as unorganized clouds: the box region's graph against the whole one's",
-        runClouds}},
+        runClouds},
+       {"normal-filter", "the normal filter on one thread against two", runNormalFilter}},
       argc, argv);
 }

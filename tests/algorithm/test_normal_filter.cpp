@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <thread>
 
 #include "grabcut3d/algorithm/error.h"
 #include "grabcut3d/algorithm/mesh_graph.h"
@@ -28,13 +29,13 @@ std::vector<int> allNodes(const SurfaceGraph& graph) {
   return nodes;
 }
 
-// A 20 x 20 grid with its inner vertices moved up and down by a fixed pattern of amplitude
+// A side x side grid with its inner vertices moved up and down by a fixed pattern of amplitude
 // `amplitude`: depth noise on a flat table.
-MeshArrays noisyGrid(float amplitude) {
-  MeshArrays mesh = testing::grid(20, 20);
+MeshArrays noisyGrid(float amplitude, int side = 20) {
+  MeshArrays mesh = testing::grid(side, side);
   for (std::size_t v = 0; v < mesh.points.size(); ++v) {
     const float x = mesh.points[v].x(), y = mesh.points[v].y();
-    if (x > 0 && x < 20 && y > 0 && y < 20)
+    if (x > 0 && x < side && y > 0 && y < side)
       mesh.points[v].z() = amplitude * std::sin(12.9898f * x + 78.233f * y);
   }
   return mesh;
@@ -143,6 +144,21 @@ TEST(NormalFilter, EqualsTheDirectSumBitForBit) {
       for (std::size_t i = 0; i < filtered.size(); ++i)
         ASSERT_EQ(filtered[i], reference[i]) << "node " << i << ", " << iterations << " passes";
     }
+  }
+}
+
+// Enough nodes for the two threads: each half-pass's split must not change a bit.
+TEST(NormalFilter, TwoThreadsGiveTheDirectSumBitForBit) {
+  if (std::thread::hardware_concurrency() < 2)
+    GTEST_SKIP() << "one core here: the filter runs on one thread, as the test above checks";
+  SurfaceGraph graph = buildFaceGraph(noisyGrid(0.3f, 110));
+  ASSERT_GE(std::size_t(graph.numNodes()), kParallelNormalFilterNodes);
+  graph.normals[17] = graph.normals[12000] = Eigen::Vector3d::Zero();
+  for (const int iterations : {1, 2, 9}) {
+    const auto filtered = filteredNormals(graph, iterations, 0.35, {});
+    const auto reference = directSum(graph, iterations, 0.35, {});
+    for (std::size_t i = 0; i < filtered.size(); ++i)
+      ASSERT_EQ(filtered[i], reference[i]) << "node " << i << ", " << iterations << " passes";
   }
 }
 

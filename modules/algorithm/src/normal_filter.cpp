@@ -2,14 +2,47 @@
 
 #include <algorithm>
 #include <cmath>
+#include <condition_variable>
+#include <functional>
+#include <mutex>
 #include <string>
+#include <thread>
 
 #include "grabcut3d/algorithm/error.h"
 
 namespace grabcut3d {
 
+namespace detail {
+
+// Threads meet here, pass after pass (std::barrier is C++20).
+class Barrier {
+ public:
+  explicit Barrier(int parties) : parties_(parties) {}
+  void wait() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    const long generation = generation_;
+    if (++arrived_ == parties_) {
+      arrived_ = 0;
+      ++generation_;
+      changed_.notify_all();
+    } else {
+      changed_.wait(lock, [&] { return generation_ != generation; });
+    }
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  const int parties_;
+  int arrived_ = 0;
+  long generation_ = 0;
+};
+
+}  // namespace detail
+
 std::vector<Eigen::Vector3d> filteredNormals(const SurfaceGraph& graph, int iterations,
-                                             double sigma, const NodeMask& box_foreground) {
+                                             double sigma, const NodeMask& box_foreground,
+                                             int threads) {
   if (iterations < 0 || !(sigma > 0.0) || !std::isfinite(sigma)) {
     throw Error("normal filter: " + std::to_string(iterations) + " iterations, sigma " +
                 std::to_string(sigma) + ": expected iterations >= 0 and a finite sigma > 0");
@@ -59,11 +92,15 @@ std::vector<Eigen::Vector3d> filteredNormals(const SurfaceGraph& graph, int iter
     }
   }
 
-  std::vector<Eigen::Vector3d> normals = graph.normals, next = graph.normals;
+  // Two buffers, read and written by turns: every pass reads the last pass's normals only, so
+  // the nodes can be split between threads and each still gets the same sums.
+  std::vector<Eigen::Vector3d> buffers[2] = {graph.normals, graph.normals};
   std::vector<double> weight(other.size(), 0.0);
   const double scale = -0.5 / (sigma * sigma);
-  for (int pass = 0; pass < iterations; ++pass) {
-    for (std::size_t a = 0; a < active.size(); ++a) {
+  // Each undirected link's weight is written by its lower end alone, so no two parts write one.
+  auto weigh = [&](const std::vector<Eigen::Vector3d>& normals, std::size_t begin,
+                   std::size_t end) {
+    for (std::size_t a = begin; a < end; ++a) {
       const std::int32_t i = active[a];
       const Eigen::Vector3d& own = normals[i];
       if (own.isZero()) continue;
@@ -74,7 +111,10 @@ std::vector<Eigen::Vector3d> filteredNormals(const SurfaceGraph& graph, int iter
         weight[c] = weight[opposite[c]] = std::exp(scale * (own - normals[j]).squaredNorm());
       }
     }
-    for (std::size_t a = 0; a < active.size(); ++a) {
+  };
+  auto average = [&](const std::vector<Eigen::Vector3d>& normals,
+                     std::vector<Eigen::Vector3d>& next, std::size_t begin, std::size_t end) {
+    for (std::size_t a = begin; a < end; ++a) {
       const std::int32_t i = active[a];
       const Eigen::Vector3d& own = normals[i];
       if (own.isZero()) {
@@ -90,9 +130,28 @@ std::vector<Eigen::Vector3d> filteredNormals(const SurfaceGraph& graph, int iter
       const double length = sum.norm();
       next[i] = length > 0.0 && std::isfinite(length) ? Eigen::Vector3d(sum / length) : own;
     }
-    normals.swap(next);
+  };
+  auto passes = [&](std::size_t begin, std::size_t end, const std::function<void()>& wait) {
+    for (int pass = 0; pass < iterations; ++pass) {
+      const std::vector<Eigen::Vector3d>& normals = buffers[pass % 2];
+      weigh(normals, begin, end);
+      wait();  // every weight of the pass is written before any is read
+      average(normals, buffers[(pass + 1) % 2], begin, end);
+      wait();  // and every normal before the next pass reads them
+    }
+  };
+  const std::size_t count = active.size();
+  if (threads >= 2 && count >= kParallelNormalFilterNodes &&
+      std::thread::hardware_concurrency() >= 2) {
+    detail::Barrier barrier(2);
+    const std::function<void()> wait = [&] { barrier.wait(); };
+    std::thread second([&] { passes(count / 2, count, wait); });
+    passes(0, count / 2, wait);
+    second.join();
+  } else {
+    passes(0, count, [] {});
   }
-  return normals;
+  return buffers[iterations % 2];
 }
 
 }  // namespace grabcut3d

@@ -10,6 +10,10 @@
 
 namespace grabcut3d {
 
+/// Below this many filtered nodes, one thread: two are 1.09x faster at 4k nodes, 1.4x at 8k and
+/// 1.9-2.3x from 50k (docs/benchmarks.md, "The second core").
+constexpr std::size_t kParallelNormalFilterNodes = 4000;
+
 /// The graph's node normals with the sensor noise filtered out and the creases kept:
 /// `iterations` passes of bilateral normal filtering (Zheng et al., "Bilateral normal filtering
 /// for mesh denoising", TVCG 2011) over the links, each pass
@@ -24,7 +28,11 @@ namespace grabcut3d {
 /// Only the nodes of `box_foreground` (F, one flag per node; empty: all) and their neighbours
 /// are filtered, the others keep their normals: d_theta of the links that touch F needs no more.
 /// Returns one unit (or zero) normal per node; 0 iterations return graph.normals.
+/// With at least kParallelNormalFilterNodes nodes taking part, two cores and `threads` >= 2, the
+/// nodes are split between two threads that meet after each half-pass: the same normals, bit
+/// for bit (threads = 1: one thread, the bench's baseline).
 std::vector<Eigen::Vector3d> filteredNormals(const SurfaceGraph& graph, int iterations,
-                                             double sigma, const NodeMask& box_foreground = {});
+                                             double sigma, const NodeMask& box_foreground = {},
+                                             int threads = 2);
 
 }  // namespace grabcut3d
