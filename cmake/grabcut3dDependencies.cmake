@@ -1,8 +1,9 @@
 # The dependencies of every grabcut3d library, shared by the build and the installed package
 # config (which includes this file through find_dependency-style calls).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)  # the normal filter's second thread
 if(GRABCUT3D_ALGORITHM_ONLY)
-  return()  # the algorithm module alone: Eigen is all it needs
+  return()  # the algorithm module alone: Eigen and threads are all it needs
 endif()
 find_package(Boost 1.74 REQUIRED)
 # search, kdtree, features, surface: the cloud module (neighbour graphs, normals, organized meshing).

@@ -33,4 +33,5 @@ grabcut3d_add_module(algorithm
     # the solver class
     src/segmentation.cpp
   PUBLIC_DEPENDS
-    Eigen3::Eigen)
+    Eigen3::Eigen
+    Threads::Threads)
