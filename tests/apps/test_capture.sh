@@ -58,6 +58,25 @@ generated)
   first=$(tr -d ' \n' < "$work/all/report.json" | grep -o '"rect":\[[^]]*\]' | sed -n 2p)
   last=$(tr -d ' \n' < "$work/all/report.json" | grep -o '"rect":\[[^]]*\]' | sed -n 6p)
   [ -n "$first" ] && [ "$first" != "$last" ] || fail "the box did not move: $first / $last"
+  # A frame of another size in mid-capture: a clear error naming it, the frames before it whole,
+  # nothing of it written, and the report says where the capture stopped.
+  mkdir -p "$work/sizes"
+  cp "$frames/frame_000.pcd" "$work/sizes/a.pcd"
+  cp "$frames/frame_001.pcd" "$work/sizes/b.pcd"
+  awk 'BEGIN { printf "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\n"
+    printf "COUNT 1 1 1\nWIDTH 320\nHEIGHT 240\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 76800\nDATA ascii\n"
+    for (v = 0; v < 240; v++) for (u = 0; u < 320; u++) printf "%f %f 1\n", (u - 160) / 262.5, (v - 120) / 262.5 }' \
+    > "$work/sizes/c.pcd"
+  if "$cli" capture --input "$work/sizes" --rect "$rect" --all --output "$work/sizes_out" \
+    > "$work/out.txt" 2> "$work/err.txt"; then
+    fail "a frame of another size mid-capture was accepted"
+  fi
+  grep -q "c.pcd: the frame is 320 x 240 where the first frame was 640 x 480" "$work/err.txt" ||
+    fail "the size change is not named: $(cat "$work/err.txt")"
+  for n in 0 1; do frame_outputs "$work/sizes_out" $n 307200; done
+  [ ! -e "$work/sizes_out/frame_2.png" ] || fail "the frame of another size was written"
+  tr -d ' \n' < "$work/sizes_out/report.json" | grep -q '"stopped":{"frame":2,' ||
+    fail "report.json does not say where the capture stopped"
   # One frame of the folder, and a single file (its frame is 0).
   run "$cli" capture --input "$frames" --rect "$rect" --frame 2 --output "$work/one"
   frame_outputs "$work/one" 2 307200
