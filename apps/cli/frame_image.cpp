@@ -15,7 +15,10 @@ void writeFrameImage(const std::string& path, const pcl::PointCloud<pcl::PointXY
   if (object.size() != frame.size())
     throw Error(path + ": " + std::to_string(object.size()) + " labels for a frame of " +
                 std::to_string(frame.size()) + " pixels");
-  apps::RgbImage image = apps::frameImage(frame, 1.0, apps::Rgb{30, 30, 30});
+  // A depth-only camera's frames are black: shade them by depth instead.
+  const apps::Rgb no_depth{30, 30, 30};
+  apps::RgbImage image = apps::hasColour(frame) ? apps::frameImage(frame, 1.0, no_depth)
+                                                : apps::depthImage(frame, no_depth);
   apps::markPixels(image, object, kObjectColour, 2, 3);
   // The box, two pixels wide, clipped to the image.
   const int u0 = std::clamp(int(std::lround(box.u_min)), 0, width - 1);

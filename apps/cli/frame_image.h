@@ -11,7 +11,8 @@
 
 namespace grabcut3d::cli {
 
-/// Writes the colour image of an organized frame as a PNG (width x height, atomically): the
+/// Writes the colour image of an organized frame (shaded by depth when it has no colour) as a
+/// PNG (width x height, atomically): the
 /// object's pixels (`object`, one entry per pixel) blended with the viewer's object orange,
 /// pixels without depth dark, the box outlined in the viewer's box-1 colour. Throws Error
 /// naming the path when it cannot be written.

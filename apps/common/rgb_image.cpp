@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 #include <vtkImageData.h>
 #include <vtkNew.h>
@@ -75,6 +76,33 @@ RgbImage frameImage(const pcl::PointCloud<pcl::PointXYZRGBA>& frame, double brig
                                    static_cast<unsigned char>(p.g * brightness),
                                    static_cast<unsigned char>(p.b * brightness)};
       image.set(u, height - 1 - v, colour);
+    }
+  return image;
+}
+
+bool hasColour(const pcl::PointCloud<pcl::PointXYZRGBA>& frame) {
+  return std::any_of(frame.begin(), frame.end(), [](const pcl::PointXYZRGBA& p) {
+    return std::isfinite(p.z) && (p.r || p.g || p.b);
+  });
+}
+
+RgbImage depthImage(const pcl::PointCloud<pcl::PointXYZRGBA>& frame, const Rgb& no_depth) {
+  const int width = int(frame.width), height = int(frame.height);
+  float near = std::numeric_limits<float>::infinity(), far = -near;
+  for (const auto& p : frame)
+    if (std::isfinite(p.z)) near = std::min(near, p.z), far = std::max(far, p.z);
+  const float span = far > near ? far - near : 1.0f;
+  RgbImage image(width, height);
+  for (int v = 0; v < height; ++v)
+    for (int u = 0; u < width; ++u) {
+      const auto& p = frame[std::size_t(v) * width + u];
+      if (!std::isfinite(p.z)) {
+        image.set(u, height - 1 - v, no_depth);
+        continue;
+      }
+      const auto grey =
+          static_cast<unsigned char>(std::lround(230.0f - 170.0f * (p.z - near) / span));
+      image.set(u, height - 1 - v, Rgb{grey, grey, grey});
     }
   return image;
 }

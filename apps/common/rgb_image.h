@@ -56,6 +56,14 @@ class RgbImage {
 RgbImage frameImage(const pcl::PointCloud<pcl::PointXYZRGBA>& frame, double brightness = 1.0,
                     const std::optional<Rgb>& no_depth = std::nullopt);
 
+/// Whether any point with depth has a colour other than black: a depth-only camera's frames
+/// (OpenNI2 without a colour stream) are black throughout.
+bool hasColour(const pcl::PointCloud<pcl::PointXYZRGBA>& frame);
+
+/// The frame shaded by depth, for frames without colour: grey from 230 (the nearest depth) to 60
+/// (the farthest), `no_depth` where z is not finite; laid out as frameImage.
+RgbImage depthImage(const pcl::PointCloud<pcl::PointXYZRGBA>& frame, const Rgb& no_depth);
+
 /// The pixels whose entry in `mask` (one per pixel, row-major from the top, as a frame's
 /// points) is non-zero take `share` / `of` of `colour` and the rest of their own colour, in
 /// integer arithmetic (1 / 1: `colour` itself). Throws Error when the mask has another size.

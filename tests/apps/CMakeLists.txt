@@ -4,11 +4,11 @@ if(GRABCUT3D_BUILD_APPS)
   add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TARGET_FILE:grabcut3d> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli PROPERTIES TIMEOUT 300 LABELS apps)
 endif()
-# The flags of the parameters the tools share (apps/common/parameter_options.h) and their
-# progress lines (apps/common/progress.h).
+# The flags of the parameters the tools share (apps/common/parameter_options.h), their
+# progress lines (apps/common/progress.h) and their frame pictures (apps/common/rgb_image.h).
 if(GRABCUT3D_BUILD_APPS)
   grabcut3d_add_test(test_parameter_options
-    SOURCES test_parameter_options.cpp test_progress.cpp
+    SOURCES test_parameter_options.cpp test_progress.cpp test_rgb_image.cpp
     LIBS grabcut3d_app_common)
 endif()
 # With the Python module, the installed one too (modules/python/CMakeLists.txt installs it).
