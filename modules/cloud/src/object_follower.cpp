@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <unordered_set>
 
@@ -12,12 +11,6 @@
 namespace grabcut3d {
 
 namespace {
-
-Eigen::Vector3f pointOf(const OrganizedFrameSegmenter::FrameView& frame, std::size_t i) {
-  float xyz[3];
-  std::memcpy(xyz, frame.xyz + i * frame.stride, sizeof xyz);
-  return {xyz[0], xyz[1], xyz[2]};
-}
 
 /// The voxels of `cell` metres that hold a point: "near" is within the voxel or one of its 26
 /// neighbours, i.e. within cell (surely) to 2 sqrt(3) cell (at most).
@@ -112,7 +105,7 @@ const FollowStep& ObjectFollower::next(const OrganizedFrameSegmenter::FrameView&
     gate_.assign(n, 0);
     std::size_t in_box = 0;
     for (std::size_t i = 0; i < n; ++i) {
-      const Eigen::Vector3f p = pointOf(frame, i);
+      const Eigen::Vector3f p = frame.point(i);
       if (!p.allFinite() || !(attempt == 0 ? within_reach(p) : near_last(p))) continue;
       gate_[i] = 1;
       const double u = double(i % std::size_t(frame.width));
@@ -129,7 +122,7 @@ const FollowStep& ObjectFollower::next(const OrganizedFrameSegmenter::FrameView&
       for (std::size_t i = 0; i < n; ++i) {
         const std::size_t u = i % std::size_t(frame.width), v = i / std::size_t(frame.width);
         if (!gate_[i] || u % kSeedSpacing || v % kSeedSpacing) continue;
-        seeds_[i] = evidence_->inner.near(pointOf(frame, i));
+        seeds_[i] = evidence_->inner.near(frame.point(i));
       }
     }
     step.cut = segmenter_.segment(frame, step.box, gate_, seeds_);
@@ -137,7 +130,7 @@ const FollowStep& ObjectFollower::next(const OrganizedFrameSegmenter::FrameView&
     for (std::size_t i = 0; i < n; ++i) {
       if (!step.cut.mask[i]) continue;
       ++object;
-      kept += near_last(pointOf(frame, i));
+      kept += near_last(frame.point(i));
     }
     // The solver's fallback for a box its cut left empty is the box's region: for a box made
     // from the object's last pixels, that is the neighbours and the floor around where it was.
@@ -172,7 +165,7 @@ void ObjectFollower::remember(const OrganizedFrameSegmenter::FrameView& frame,
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (std::size_t i = 0; i < mask.size(); ++i) {
     if (!mask[i]) continue;
-    const Eigen::Vector3f p = pointOf(frame, i);
+    const Eigen::Vector3f p = frame.point(i);
     object_points_.push_back(p);
     sum += p.cast<double>();
     const int u = int(i % std::size_t(frame.width)), v = int(i / std::size_t(frame.width));
@@ -195,8 +188,8 @@ void ObjectFollower::remember(const OrganizedFrameSegmenter::FrameView& frame,
       const int u = int(i % std::size_t(W)), v = int(i / std::size_t(W));
       if (mask[i] && object(u - kSeedInset, v) && object(u + kSeedInset, v) &&
           object(u, v - kSeedInset) && object(u, v + kSeedInset) &&
-          (pointOf(frame, i) - centre_).norm() <= follow_.seed_core * radius_)
-        inner_points_.push_back(pointOf(frame, i));
+          (frame.point(i) - centre_).norm() <= follow_.seed_core * radius_)
+        inner_points_.push_back(frame.point(i));
     }
     evidence_->inner.assign(inner_points_, float(follow_.seed_reach / (2.0 * std::sqrt(3.0))) *
                                                std::max(radius_, 1e-6f));

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <iomanip>
 #include <sstream>
 #include <string>
@@ -115,11 +114,6 @@ const OrganizedFrameResult& OrganizedFrameSegmenter::segment(
   result.timings.clear();
   result.object_triangles.clear();
   StageTimer timer(result.timings);
-  auto point = [&](std::size_t i) -> Eigen::Vector3f {
-    float xyz[3];
-    std::memcpy(xyz, frame.xyz + i * frame.stride, sizeof xyz);
-    return {xyz[0], xyz[1], xyz[2]};
-  };
 
   // The rectangle must hold a valid pixel (a centre inside it, bounds included).
   const PixelRect& rect = box.rect;
@@ -131,7 +125,7 @@ const OrganizedFrameResult& OrganizedFrameSegmenter::segment(
   for (int v = v_first; v <= v_last && !any_valid; ++v) {
     for (int u = u_first; u <= u_last && !any_valid; ++u) {
       const std::size_t i = std::size_t(v) * W + u;
-      any_valid = point(i).allFinite() && (valid.empty() || valid[i]);
+      any_valid = frame.point(i).allFinite() && (valid.empty() || valid[i]);
     }
   }
   if (!any_valid)
@@ -173,7 +167,7 @@ const OrganizedFrameResult& OrganizedFrameSegmenter::segment(
       for (int x = 0; x < grid.width; ++x) {
         const std::size_t i = std::size_t(w.v_begin + y) * W + std::size_t(w.u_begin + x);
         const std::size_t k = std::size_t(y) * grid.width + x;
-        const Eigen::Vector3f p = point(i);
+        const Eigen::Vector3f p = frame.point(i);
         const bool finite = p.allFinite();
         b.finite[k] = finite;
         b.usable[k] = finite && (valid.empty() || valid[i]);
@@ -225,7 +219,8 @@ const OrganizedFrameResult& OrganizedFrameSegmenter::segment(
         // Shadowing reads the frame's points: a masked-out pixel is still finite there.
         const std::size_t origin = std::size_t(w.v_begin) * W + std::size_t(w.u_begin);
         auto frame_point = [&](std::int32_t k) {
-          return point(origin + std::size_t(k / grid.width) * W + std::size_t(k % grid.width));
+          return frame.point(origin + std::size_t(k / grid.width) * W +
+                             std::size_t(k % grid.width));
         };
         if (shadow.shadowed(frame_point(a), frame_point(p), frame_point(q))) return;
         if (b.usable[a] && b.usable[p] && b.usable[q]) grid.addFace(i, kind);
@@ -233,7 +228,8 @@ const OrganizedFrameResult& OrganizedFrameSegmenter::segment(
       if (fi && fr && fd && fdr) {
         const std::size_t origin = std::size_t(w.v_begin) * W + std::size_t(w.u_begin);
         auto z = [&](std::int32_t k) {
-          return point(origin + std::size_t(k / grid.width) * W + std::size_t(k % grid.width)).z();
+          return frame.point(origin + std::size_t(k / grid.width) * W + std::size_t(k % grid.width))
+              .z();
         };
         const float dist_right_cut = std::abs(z(d) - z(r));
         const float dist_left_cut = std::abs(z(i) - z(dr));

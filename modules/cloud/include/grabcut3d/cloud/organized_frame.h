@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <memory>
 #include <vector>
 
@@ -113,6 +114,13 @@ class OrganizedFrameSegmenter {
     const std::uint8_t* bgr = nullptr;
     std::size_t stride = 0;
     int width = 0, height = 0;
+
+    /// Pixel i's point (row-major), read unaligned: PCL's points are padded structs.
+    Eigen::Vector3f point(std::size_t i) const {
+      float p[3];
+      std::memcpy(p, xyz + i * stride, sizeof p);
+      return {p[0], p[1], p[2]};
+    }
   };
   /// `seeds`: empty, or one entry per pixel, 1 where the pixel is known to be the object (an
   /// ObjectFollower's evidence): a region face with that pixel as a corner becomes an object
