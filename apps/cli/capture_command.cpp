@@ -290,25 +290,22 @@ int runCapture(const std::vector<std::string>& arguments) {
   ObjectFollower follower(rect, parameters, follow_parameters);
   // One frame: the first one's box is checked, and the frame segmented, before the output
   // folder is created, so a bad box writes nothing; later ones follow the object.
-  std::uint32_t first_width = 0, first_height = 0;
   auto process = [&](std::size_t index, const std::string& name, const Frame::Ptr& frame,
                      const PinholeCamera& camera, double read_seconds) {
-    if (processed == 0) {
-      frameBox(name, camera, rect);
-      first_width = frame->width, first_height = frame->height;
-    } else if (frame->width != first_width || frame->height != first_height) {
-      // What was written stays whole, and the report says where the capture stopped.
-      const std::string message = name + ": the frame is " + std::to_string(frame->width) + " x " +
-                                  std::to_string(frame->height) + " where the first frame was " +
-                                  std::to_string(first_width) + " x " +
-                                  std::to_string(first_height) +
-                                  ": a capture's frames must all have one size";
-      report["stopped"] = {{"frame", index}, {"reason", message}};
-      writeTextFileAtomically(folder + "/report.json", report.dump(2) + "\n");
-      throw Error(message);
+    if (processed == 0) frameBox(name, camera, rect);
+    FrameResult result;
+    try {
+      result =
+          processFrame(index, name, frame, camera, follower, processed == 0, folder, read_seconds);
+    } catch (const Error& error) {
+      // After the first frame, what was written stays whole and the report says where the
+      // capture stopped (a frame of another size, an unreadable frame).
+      if (processed > 0) {
+        report["stopped"] = {{"frame", index}, {"reason", error.what()}};
+        writeTextFileAtomically(folder + "/report.json", report.dump(2) + "\n");
+      }
+      throw;
     }
-    FrameResult result =
-        processFrame(index, name, frame, camera, follower, processed == 0, folder, read_seconds);
     ++processed;
     const auto& box = result.report["rect"];
     std::cout << "frame " << index << " (" << name << "): object "

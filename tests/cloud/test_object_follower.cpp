@@ -194,6 +194,21 @@ TEST(ObjectFollower, BadParametersAndBadFirstBoxesAreNamedErrors) {
   ObjectFollower outside({700, 10, 800, 100}, Parameters{});
   EXPECT_THROW(outside.next(view.cloud, view.camera), Error);
   EXPECT_EQ(outside.frames(), 0u);
+
+  // A frame of another size after the first: an error naming both sizes.
+  ObjectFollower follower(userRect(view), Parameters{});
+  follower.next(view.cloud, view.camera);
+  pcl::PointCloud<pcl::PointXYZRGBA> small(320, 240);
+  PinholeCamera camera = view.camera;
+  camera.width = 320, camera.height = 240;
+  try {
+    follower.next(small, camera);
+    ADD_FAILURE() << "a frame of another size was followed";
+  } catch (const Error& error) {
+    EXPECT_NE(std::string(error.what()).find("320 x 240 where the first frame was 640 x 480"),
+              std::string::npos)
+        << error.what();
+  }
 }
 
 }  // namespace

@@ -78,6 +78,14 @@ ObjectFollower::~ObjectFollower() = default;
 
 const FollowStep& ObjectFollower::next(const OrganizedFrameSegmenter::FrameView& frame,
                                        const PinholeCamera& camera) {
+  if (frame_width_ == 0) {
+    frame_width_ = frame.width, frame_height_ = frame.height;
+  } else if (frame.width != frame_width_ || frame.height != frame_height_) {
+    throw Error("the frame is " + std::to_string(frame.width) + " x " +
+                std::to_string(frame.height) + " where the first frame was " +
+                std::to_string(frame_width_) + " x " + std::to_string(frame_height_) +
+                ": the frames followed must all have one size");
+  }
   FollowStep& step = step_;
   step.hidden = false;
   step.reason.clear();

@@ -78,7 +78,8 @@ struct FollowStep {
 ///   frame's points lie on its last inner points, they are object seeds of the cut
 ///   (OrganizedFrameSegmenter's `seeds`).
 /// Buffers are kept from frame to frame. Errors (grabcut3d::Error): those of
-/// OrganizedFrameSegmenter; the first frame's box must hold a valid pixel.
+/// OrganizedFrameSegmenter; the first frame's box must hold a valid pixel; every frame must
+/// have the first one's size (the error names both).
 class ObjectFollower {
  public:
   ObjectFollower(const PixelRect& first_rect, const Parameters& parameters,
@@ -114,6 +115,7 @@ class ObjectFollower {
   std::vector<std::uint8_t> seeds_;
   std::vector<Eigen::Vector3f> inner_points_;
   std::size_t frames_ = 0;
+  int frame_width_ = 0, frame_height_ = 0;  // the first frame's; 0: none yet
   FollowStep step_;
 };
 
