@@ -1,4 +1,5 @@
-// What the OSD benches (frames, clouds) share: the frames of a folder and the median.
+// What the benches share: the OSD frames of a folder (frames, clouds) and the median (also
+// normal-filter).
 #pragma once
 
 #include <algorithm>
