@@ -217,20 +217,12 @@ const OrganizedFrameResult& OrganizedFrameSegmenter::segment(
       if (int(fi) + fr + fd + fdr < 3) continue;
       auto add = [&](T kind, std::int32_t a, std::int32_t p, std::int32_t q) {
         // Shadowing reads the frame's points: a masked-out pixel is still finite there.
-        const std::size_t origin = std::size_t(w.v_begin) * W + std::size_t(w.u_begin);
-        auto frame_point = [&](std::int32_t k) {
-          return frame.point(origin + std::size_t(k / grid.width) * W +
-                             std::size_t(k % grid.width));
-        };
+        auto frame_point = [&](std::int32_t k) { return frame.point(w.frameIndex(k, W)); };
         if (shadow.shadowed(frame_point(a), frame_point(p), frame_point(q))) return;
         if (b.usable[a] && b.usable[p] && b.usable[q]) grid.addFace(i, kind);
       };
       if (fi && fr && fd && fdr) {
-        const std::size_t origin = std::size_t(w.v_begin) * W + std::size_t(w.u_begin);
-        auto z = [&](std::int32_t k) {
-          return frame.point(origin + std::size_t(k / grid.width) * W + std::size_t(k % grid.width))
-              .z();
-        };
+        auto z = [&](std::int32_t k) { return frame.point(w.frameIndex(k, W)).z(); };
         const float dist_right_cut = std::abs(z(d) - z(r));
         const float dist_left_cut = std::abs(z(i) - z(dr));
         if (dist_right_cut >= dist_left_cut) {
@@ -287,9 +279,7 @@ const OrganizedFrameResult& OrganizedFrameSegmenter::segment(
     for (std::int32_t f = 0; f < region.numFaces(); ++f) {
       for (int k = 0; k < 3; ++k) {
         const std::int32_t c = region.corner(f, k);
-        const std::size_t i = std::size_t(w.v_begin + c / region.width) * W +
-                              std::size_t(w.u_begin + c % region.width);
-        if (!seeds[i] || b.marks[c] == 2) continue;
+        if (!seeds[w.frameIndex(c, W)] || b.marks[c] == 2) continue;
         b.marks[c] = 2;
         b.clicks.push_back({f, true});
       }
@@ -309,14 +299,10 @@ const OrganizedFrameResult& OrganizedFrameSegmenter::segment(
     if (parameters_.colour.weight > 0.0 && frame.bgr) {
       // As faceColours of the mesh path: the mean of the corners' colours in [0, 1].
       graph.colours.resize(std::size_t(region.numFaces()));
-      const std::size_t origin = std::size_t(w.v_begin) * W + std::size_t(w.u_begin);
       for (std::int32_t f = 0; f < region.numFaces(); ++f) {
         Eigen::Vector3f sum = Eigen::Vector3f::Zero();
         for (int k = 0; k < 3; ++k) {
-          const std::int32_t c = region.corner(f, k);
-          const std::uint8_t* bgr = frame.bgr + (origin + std::size_t(c / region.width) * W +
-                                                 std::size_t(c % region.width)) *
-                                                    frame.stride;
+          const std::uint8_t* bgr = frame.bgr + w.frameIndex(region.corner(f, k), W) * frame.stride;
           sum += Eigen::Vector3f(bgr[2], bgr[1], bgr[0]) / 255.0f;
         }
         graph.colours[f] = sum / 3.0f;
@@ -344,8 +330,7 @@ const OrganizedFrameResult& OrganizedFrameSegmenter::segment(
     for (int k = 0; k < 3; ++k) {
       const std::int32_t c = region.corner(f, k);
       ++b.object_count[c];
-      result.object_triangles.push_back((w.v_begin + c / region.width) * W + w.u_begin +
-                                        c % region.width);
+      result.object_triangles.push_back(std::int32_t(w.frameIndex(c, W)));
     }
   }
   for (int y = 0; y < region.height; ++y) {

@@ -23,6 +23,12 @@ struct PixelWindow {
   int u_begin = 0, v_begin = 0, u_end = 0, v_end = 0;
   int width() const { return u_end - u_begin; }
   int height() const { return v_end - v_begin; }
+  /// The frame pixel (row-major in a frame `frame_width` wide) of the window's pixel k
+  /// (row-major in the window).
+  std::size_t frameIndex(std::int32_t k, int frame_width) const {
+    return std::size_t(v_begin + k / width()) * std::size_t(frame_width) +
+           std::size_t(u_begin + k % width());
+  }
 };
 
 /// What one organized frame and box gave.
