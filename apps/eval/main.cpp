@@ -22,6 +22,7 @@
 #include "grabcut3d/evaluation/prompt_protocol.h"
 #include "grabcut3d/evaluation/segmentation_comparison.h"
 #include "grabcut3d/io/mesh_io.h"
+#include "grabcut3d/io/prompt_io.h"
 #include "methods.h"
 #include "parameter_options.h"
 #include "report.h"
@@ -185,8 +186,10 @@ std::uint64_t labelHash(const std::vector<std::uint8_t>& labels) {
 
 struct Evaluator {
   std::string suite;
-  std::string images;  // folder for per-case overlays of organized frames ("" = none)
+  std::string images;   // folder for per-case overlays of organized frames ("" = none)
+  std::string prompts;  // folder for each case's prompt files ("" = none)
   std::vector<CaseRow> rows;
+  std::set<std::string> prompts_written;
   std::map<std::string, std::vector<double>> sweep;  // setting -> learn IoUs
   std::ostream* digest = nullptr;  // --label-digest: a line per prediction of ours or box_only
 
@@ -221,6 +224,12 @@ struct Evaluator {
         scene.score_points ? NAN : scoreBinary(predicted, c.truth, scene.graph->areas).iou();
     if (record && (method.name.rfind("grabcut3d", 0) == 0 || method.name == "box_only"))
       writeDigest(scene.name + " " + c.object + " " + method.name + " " + prompt, mask);
+    if (record && !prompts.empty()) {
+      // Each prompt once: the methods of a case share it.
+      const std::string path =
+          prompts + "/" + scene.name + "_" + c.object + "_" + prompt + ".prompt.json";
+      if (prompts_written.insert(path).second) writePrompt(path, boxes);
+    }
     if (record && !images.empty() && scene.organized) {
       writeFrameOverlay(
           images + "/" + scene.name + "_" + c.object + "_" + method.name + "_" + prompt + ".png",
@@ -267,7 +276,7 @@ void writeSweep(const std::string& folder,
 }  // namespace
 
 int main(int argc, char** argv) try {
-  std::string suite, data, out, method_list, images, label_digest;
+  std::string suite, data, out, method_list, images, prompts, label_digest;
   std::vector<std::string> variants;
   std::string jitter_list;
   bool jitter = false, do_sweep = false, tune_peers = false, ablation = false;
@@ -302,6 +311,9 @@ int main(int argc, char** argv) try {
       "hash of the labels) to this file: scripts/compare_labels.sh compares two builds with it")(
       "images", po::value(&images),
       "osd: write each case's frame with the prediction marked to this folder (created)")(
+      "prompts", po::value(&prompts),
+      "write each case's boxes to this folder (created) as SCENE_OBJECT_PROMPT.prompt.json, "
+      "for grabcut3d segment --prompt (a jitter's PROMPT: jitterN)")(
       "variant", po::value(&variants)->composing(),
       "NAME: FLAGS, repeatable: also ours with these parameter flags, as variant_NAME, on every "
       "prompt ours gets (e.g. --variant 'one: --max-iterations 1')")(
@@ -360,7 +372,8 @@ int main(int argc, char** argv) try {
   if (!std::filesystem::is_directory(out)) throw Error(out + ": cannot create the folder");
 
   if (!images.empty()) std::filesystem::create_directories(images);
-  Evaluator evaluator{suite, images, {}, {}};
+  if (!prompts.empty()) std::filesystem::create_directories(prompts);
+  Evaluator evaluator{suite, images, prompts, {}, {}};
   std::ofstream digest_file;
   if (!label_digest.empty()) {
     digest_file.open(label_digest);

@@ -14,6 +14,19 @@ synthetic)
   "$eval_bin" --suite synthetic --data "$work/data" --out "$work/out" --jitter 2> "$work/log"
   grep -q "grabcut3d (box): IoU" "$work/log" || { echo "no progress on stderr"; exit 1; }
   check "$work/out" "box_only;grabcut3d;grabcut3d_one_iteration;pcl_mincut;pcl_lccp;grabcut3d_two_views;grabcut3d_jitter"
+  # --prompts: each case's boxes, which give the CLI the eval's IoU.
+  "$eval_bin" --suite synthetic --data "$work/data" --out "$work/p" --methods grabcut3d --jitter \
+    --prompts "$work/prompts" 2> /dev/null
+  [ -f "$work/prompts/scene6_1_jitter0.prompt.json" ] || { echo "--prompts: no jitter0"; exit 1; }
+  for object in 1 2; do
+    eval_iou=$(awk -F, -v o=$object '$3 == o && $4 == "grabcut3d" && $5 == "box" { print $6 }' \
+      "$work/p/cases.csv")
+    cli_iou=$("$cli" segment --mesh "$work/data/scene6/scene.ply" --quiet \
+      --prompt "$work/prompts/scene6_${object}_box.prompt.json" --labels "$work/labels.txt" \
+      --truth "$work/data/scene6/scene.truth.txt" --object $object | sed -n 's/^IoU.*: //p')
+    awk -v a="$eval_iou" -v b="$cli_iou" 'BEGIN { d = a - b; exit !(a != "" && d < 1e-3 && d > -1e-3) }' ||
+      { echo "object $object: the eval's IoU $eval_iou, the CLI's on the written prompt $cli_iou"; exit 1; }
+  done
   # Bad input: exit 2, a message naming the problem, nothing written.
   for args in "--suite nope --data $work/data --out $work/bad1" \
               "--suite synthetic --data $work/missing --out $work/bad2" \

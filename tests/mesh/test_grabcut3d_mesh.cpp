@@ -61,6 +61,37 @@ TEST_P(SyntheticScenes, EveryObjectFromItsLooseBoxReachesIou95) {
   }
 }
 
+// A depth reach drops the far surface from F, but the mesh still has it: the occlusion join must
+// not take the far surface's absence for surface hidden behind an occluder. (When it did, the
+// cylinder of seed 2 seen along its length was joined to a piece of the cup beside it: 0.82.)
+TEST(GrabCut3DMesh, ADepthReachKeepsEveryObjectOfTheGeneratedScene) {
+  SyntheticSceneSpec spec;
+  spec.target_faces = 150000;
+  spec.seed = 2;
+  spec.back_wall = true;
+  spec.noise = 0.1;
+  const SyntheticScene scene = generateSyntheticScene(spec);
+  GrabCut3DMesh grabcut;
+  grabcut.setInputMesh(std::make_shared<pcl::PolygonMesh>(polygonMeshFromArrays(scene.mesh)));
+  Parameters reach;
+  reach.frustum.depth_reach = 2.0;
+  int reached = 0;  // objects whose F the reach cut
+  for (const SyntheticObject& object : scene.objects) {
+    grabcut.setBoxes({object.loose_box});
+    pcl::PointIndices faces;
+    grabcut.setParameters(Parameters());
+    grabcut.segment(faces);
+    const std::int64_t whole_frustum = grabcut.getResult().initial_foreground;
+    grabcut.setParameters(reach);
+    grabcut.segment(faces);
+    const SegmentationResult& result = grabcut.getResult();
+    const BinaryScores scores = scoreBinary(result.labels, objectMask(scene, object.label));
+    EXPECT_GE(scores.iou(), 0.95) << "object " << object.label << " (" << object.shape << ")";
+    reached += result.initial_foreground < whole_frustum;
+  }
+  EXPECT_GT(reached, 0) << "the reach dropped nothing from any box";
+}
+
 // The test scenes: two sizes, two layouts (seed 2 with the back wall, seed 4 without), without
 // and with vertex noise. The parameters were chosen on other seeds (1, 3, 5: docs/parameters.md).
 std::vector<SyntheticSceneSpec> testScenes() {

@@ -42,27 +42,35 @@ GrabCutSolver::~GrabCutSolver() = default;
 
 namespace {
 
-// F of the prompt: given, or the nodes inside every box's frustum; then, with a depth reach,
-// only what lies near the surface the boxes' cameras see.
-NodeMask boxForeground(const SurfaceGraph& graph, const Prompt& prompt,
-                       const Parameters::Frustum& frustum, StageTimer& timer) {
+// The nodes the boxes frame: F of the prompt (given, or the nodes inside every box's frustum)
+// and, with a depth reach, the part of it near the surface the boxes' cameras see.
+struct BoxForeground {
+  NodeMask frustum;     // F before the depth reach: the surface the boxes' cameras see through
+  NodeMask foreground;  // F the cut starts from
+};
+
+BoxForeground boxForeground(const SurfaceGraph& graph, const Prompt& prompt,
+                            const Parameters::Frustum& frustum, StageTimer& timer) {
   for (std::size_t b = 0; b < prompt.boxes.size(); ++b) validateBoxPrompt(prompt.boxes[b], b);
-  NodeMask foreground;
+  BoxForeground region;
   if (!prompt.initial_foreground) {
     auto timing = timer.stage("frustum");
-    foreground = insideAllFrusta(graph.positions, prompt.boxes);
+    region.frustum = insideAllFrusta(graph.positions, prompt.boxes);
   } else {
-    foreground = *prompt.initial_foreground;
-    if (foreground.size() != static_cast<std::size_t>(graph.numNodes())) {
-      throw Error("segment: the initial foreground has " + std::to_string(foreground.size()) +
+    region.frustum = *prompt.initial_foreground;
+    if (region.frustum.size() != static_cast<std::size_t>(graph.numNodes())) {
+      throw Error("segment: the initial foreground has " + std::to_string(region.frustum.size()) +
                   " entries for " + std::to_string(graph.numNodes()) + " nodes");
     }
   }
   if (frustum.depth_reach > 0.0 && !prompt.boxes.empty()) {
     auto timing = timer.stage("frustum");
-    foreground = withinDepthReach(graph.positions, foreground, prompt.boxes, frustum.depth_reach);
+    region.foreground =
+        withinDepthReach(graph.positions, region.frustum, prompt.boxes, frustum.depth_reach);
+  } else {
+    region.foreground = region.frustum;
   }
-  return foreground;
+  return region;
 }
 
 }  // namespace
@@ -72,7 +80,8 @@ SegmentationResult GrabCutSolver::segment(const Prompt& prompt) const {
   const Parameters& p = parameters_;
   SegmentationResult result;
   StageTimer timer(result.timings, &listener_, &cancel_);
-  const NodeMask box_foreground = boxForeground(graph, prompt, p.frustum, timer);
+  const BoxForeground box_region = boxForeground(graph, prompt, p.frustum, timer);
+  const NodeMask& box_foreground = box_region.foreground;
   result.initial_foreground = countSet(box_foreground);
   double link_length = 0.0;  // the surface's sampling distance: the unit of discs and bridges
   {
@@ -103,7 +112,7 @@ SegmentationResult GrabCutSolver::segment(const Prompt& prompt) const {
       clicks.objectNodes(),
       p.component_filter.enabled && p.component_filter.occlusion_margin_links > 0.0 &&
               link_length > 0.0
-          ? OcclusionJoin(graph.positions, box_foreground, prompt.boxes,
+          ? OcclusionJoin(graph.positions, box_region.frustum, prompt.boxes,
                           p.component_filter.occlusion_margin_links * link_length,
                           p.component_filter.occlusion_continuity_links * link_length)
           : OcclusionJoin());

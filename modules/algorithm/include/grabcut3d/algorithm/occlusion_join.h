@@ -34,7 +34,9 @@ namespace grabcut3d {
 class OcclusionJoin {
  public:
   OcclusionJoin() = default;  ///< inactive: joins nothing
-  /// `points`: node positions; `box_foreground`: F, one flag per node.
+  /// `points`: node positions; `box_foreground`: the frustum's nodes, one flag per node: F
+  /// before any depth reach (withinDepthReach), since surface the reach leaves out is still
+  /// behind the occluder and must not look missing.
   OcclusionJoin(const std::vector<Eigen::Vector3d>& points, const NodeMask& box_foreground,
                 const std::vector<BoxPrompt>& boxes, double margin, double continuity,
                 double points_per_cell = 4.0);
