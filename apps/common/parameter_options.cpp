@@ -67,6 +67,8 @@ const std::vector<ParameterOption> kOptions = {
      "(0: off)"},
     {"fallback-span", GRABCUT3D_FIELD(guard.fallback_span),
      "final labels spanning less of the box fall back to the best candidate (0: off)"},
+    {"visible-span", GRABCUT3D_FIELD(guard.visible_span),
+     "the guard's spans count only what the box cameras see of the object"},
     {"ibfs-from-nodes", GRABCUT3D_FIELD(max_flow.ibfs_from_nodes),
      "cut flow networks of at least this many nodes with IBFS instead of Boykov-Kolmogorov "
      "(the same labels; only the time differs)"},

@@ -373,7 +373,7 @@ int main(int argc, char** argv) try {
 
   if (!images.empty()) std::filesystem::create_directories(images);
   if (!prompts.empty()) std::filesystem::create_directories(prompts);
-  Evaluator evaluator{suite, images, prompts, {}, {}};
+  Evaluator evaluator{suite, images, prompts, {}, {}, {}};
   std::ofstream digest_file;
   if (!label_digest.empty()) {
     digest_file.open(label_digest);

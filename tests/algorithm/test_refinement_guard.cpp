@@ -62,6 +62,34 @@ TEST(RefinementGuard, SpanIsTheExtentOfTheLabelsOverTheBoxRegions) {
       1.0);
 }
 
+// A plate at depth 1 framed by the box, and a smaller one at depth 2 wholly behind it.
+TEST(RefinementGuard, TheVisibleSpanCountsOnlyWhatTheBoxCameraSees) {
+  std::vector<Eigen::Vector3d> points;
+  for (const auto& [depth, count] : {std::pair{1.0, 20}, std::pair{2.0, 10}})
+    for (int i = 0; i < count; ++i)
+      for (int j = 0; j < count; ++j)
+        points.emplace_back((i - count / 2) * 0.02, (j - count / 2) * 0.02, depth);
+  BoxPrompt box;
+  box.camera.width = box.camera.height = 100;
+  box.camera.fx = box.camera.fy = 100, box.camera.cx = box.camera.cy = 49.5;
+  box.rect = {29, 29, 68, 68};  // the near plate: x, y in [-0.2, 0.18] at depth 1
+  const std::vector<BoxPrompt> boxes = {box};
+  const NodeMask all(points.size(), 1);
+  NodeMask near(points.size(), 0), far(points.size(), 0);
+  for (std::size_t i = 0; i < points.size(); ++i) (i < 400 ? near : far)[i] = 1;
+  Parameters::Guard parameters{0.5, 0.2};
+  const RefinementGuard whole(points, all, boxes, parameters, 0.05);
+  EXPECT_NEAR(whole.span(far), 10.0 / 39.0, 1e-9);  // the hidden plate's extent, in pixels
+  parameters.visible_span = true;
+  const RefinementGuard seen(points, all, boxes, parameters, 0.05);
+  EXPECT_EQ(seen.span(far), 0.0);  // nothing of it is seen: the box is left uncovered
+  EXPECT_TRUE(seen.leavesBoxUncovered(seen.span(far)));
+  EXPECT_DOUBLE_EQ(seen.span(near), 1.0);
+  EXPECT_DOUBLE_EQ(seen.span(all), 1.0);
+  // Without a thickness every node of F counts, as without the rule.
+  EXPECT_DOUBLE_EQ(RefinementGuard(points, all, boxes, parameters, 0.0).span(far), whole.span(far));
+}
+
 TEST(RefinementGuard, AnIterationThatCollapsesTheObjectIsNotTaken) {
   // Unguarded, gamma 5 erodes the patch to nothing in ten iterations.
   const SegmentationResult unguarded = flatPatch(5.0, 10, 0.0, 0.0);

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "grabcut3d/algorithm/box_edge_prior.h"
+#include "grabcut3d/algorithm/visibility.h"
 
 namespace grabcut3d {
 
@@ -22,18 +23,29 @@ std::string spanText(double span) {
 RefinementGuard::RefinementGuard(const std::vector<Eigen::Vector3d>& points,
                                  const NodeMask& box_foreground,
                                  const std::vector<BoxPrompt>& boxes,
-                                 const Parameters::Guard& parameters)
+                                 const Parameters::Guard& parameters, double visibility_thickness)
     : points_(points), boxes_(boxes), parameters_(parameters) {
   if (!enabled()) return;
-  for (const BoxPrompt& box : boxes_)
-    region_extent_.push_back(boxExtent(points_, box_foreground, box));
+  const bool visible_only = parameters_.visible_span && visibility_thickness > 0.0;
+  for (const BoxPrompt& box : boxes_) {
+    if (visible_only)
+      seen_.push_back(visibleInBoxes(points_, box_foreground, {box}, visibility_thickness));
+    region_extent_.push_back(
+        boxExtent(points_, seen_.empty() ? box_foreground : seen_.back(), box));
+  }
 }
 
 double RefinementGuard::span(const NodeMask& labels) const {
   if (region_extent_.empty()) return 1.0;
   double widest = 0.0;
+  NodeMask seen_labels;
   for (std::size_t b = 0; b < region_extent_.size(); ++b) {
-    const Eigen::Vector2d extent = boxExtent(points_, labels, boxes_[b]);
+    if (!seen_.empty()) {
+      seen_labels.resize(labels.size());
+      for (std::size_t i = 0; i < labels.size(); ++i) seen_labels[i] = labels[i] && seen_[b][i];
+    }
+    const Eigen::Vector2d extent =
+        boxExtent(points_, seen_.empty() ? labels : seen_labels, boxes_[b]);
     double span = 1.0;
     for (int axis = 0; axis < 2; ++axis)
       if (region_extent_[b][axis] > 0.0)

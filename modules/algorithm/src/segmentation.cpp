@@ -87,7 +87,7 @@ SegmentationResult GrabCutSolver::segment(const Prompt& prompt) const {
   {
     auto timing = timer.stage("weights");
     result.weights = computeEdgeWeights(graph, p, box_foreground);
-    if (p.component_filter.enabled || !prompt.clicks.empty())
+    if (p.component_filter.enabled || !prompt.clicks.empty() || p.guard.visible_span)
       link_length = medianLinkLength(graph, box_foreground);
   }
   // The stages, built once: the click constraints, the box-edge prior, the component filter
@@ -123,7 +123,7 @@ SegmentationResult GrabCutSolver::segment(const Prompt& prompt) const {
 
   // The refinement: data term -> capacities -> solve -> prior -> filter -> constraints, until
   // the labels stop changing, the cap, or an iteration that collapses the object.
-  RefinementGuard guard(graph.positions, box_foreground, prompt.boxes, p.guard);
+  RefinementGuard guard(graph.positions, box_foreground, prompt.boxes, p.guard, 4.0 * link_length);
   DataTerm data;
   ColourTerm colour;
   NodeMask labels;  // after the loop: the F of the last data term

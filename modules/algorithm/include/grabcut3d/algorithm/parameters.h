@@ -74,6 +74,9 @@ struct Parameters {
     double collapse_ratio = 0.7;
     /// Final labels spanning less of the box are replaced by the best candidate; 0: off.
     double fallback_span = 0.2;
+    /// Spans count only what the box's camera sees of the labels: an object hidden behind the
+    /// surface the user framed (the far side of a model) is not what they framed.
+    bool visible_span = false;
   };
 
   /// Which max-flow solver cuts a network: IbfsMaxFlow for networks of at least ibfs_from_nodes

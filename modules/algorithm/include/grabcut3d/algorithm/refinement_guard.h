@@ -31,9 +31,12 @@ namespace grabcut3d {
 class RefinementGuard {
  public:
   /// `points`: node positions; `box_foreground`: F, one flag per node (as the labels). Both are
-  /// referenced, not copied: they outlive the guard.
+  /// referenced, not copied: they outlive the guard. With Parameters::Guard::visible_span, a
+  /// box's spans count only the nodes of F its camera sees (visibleInBoxes with
+  /// `visibility_thickness`; a thickness of 0 counts all of F).
   RefinementGuard(const std::vector<Eigen::Vector3d>& points, const NodeMask& box_foreground,
-                  const std::vector<BoxPrompt>& boxes, const Parameters::Guard& parameters);
+                  const std::vector<BoxPrompt>& boxes, const Parameters::Guard& parameters,
+                  double visibility_thickness = 0.0);
 
   /// The labels' span of the box region, in [0, 1].
   double span(const NodeMask& labels) const;
@@ -66,6 +69,7 @@ class RefinementGuard {
   const std::vector<Eigen::Vector3d>& points_;
   const std::vector<BoxPrompt>& boxes_;
   std::vector<Eigen::Vector2d> region_extent_;  ///< per box, F's boxExtent
+  std::vector<NodeMask> seen_;  ///< per box with visible_span: the nodes of F its camera sees
   Parameters::Guard parameters_;
   double taken_span_ = 1.0;  ///< the span of the labels taken last
   NodeMask widest_;          ///< the labels taken that span the box best
