@@ -13,6 +13,14 @@ target_link_libraries(grabcut3d_app_common
   PUBLIC grabcut3d::algorithm grabcut3d::io Boost::program_options Threads::Threads
   PRIVATE VTK::CommonDataModel VTK::IOImage)
 target_compile_options(grabcut3d_app_common PRIVATE -Wall -Wextra)
+# What grabcut3d capture and grabcut3d_viewer --capture share (common/capture_frame.h): the box
+# flag, the source of CAPTURE, a frame's overlay picture, and the files a followed frame is
+# saved as.
+add_library(grabcut3d_app_capture STATIC common/capture_frame.cpp)
+target_link_libraries(grabcut3d_app_capture
+  PUBLIC grabcut3d_app_common grabcut3d::cloud nlohmann_json::nlohmann_json
+  PRIVATE grabcut3d::io grabcut3d::viewer)
+target_compile_options(grabcut3d_app_capture PRIVATE -Wall -Wextra)
 add_subdirectory(cli)
 add_subdirectory(sweep)
 add_subdirectory(eval)

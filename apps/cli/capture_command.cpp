@@ -10,14 +10,12 @@
 #include <memory>
 #include <optional>
 #include <sstream>
-#include <unordered_map>
 
-#include <pcl/common/io.h>
 #include <boost/program_options.hpp>
 #include <nlohmann/json.hpp>
 
+#include "capture_frame.h"
 #include "commands.h"
-#include "frame_image.h"
 #include "grabcut3d/algorithm/error.h"
 #include "grabcut3d/algorithm/stopwatch.h"
 #include "grabcut3d/cloud/cloud_io.h"
@@ -35,57 +33,6 @@ namespace fs = std::filesystem;
 using Frame = pcl::PointCloud<pcl::PointXYZRGBA>;
 
 namespace {
-
-PixelRect parseRect(const std::string& text) {
-  std::vector<double> values;
-  std::stringstream stream(text);
-  std::string item;
-  while (std::getline(stream, item, ',')) {
-    std::size_t used = 0;
-    double value = 0.0;
-    try {
-      value = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != item.size() || !std::isfinite(value))
-      throw Error("--rect " + text + ": '" + item + "' is not a number; expected u0,v0,u1,v1");
-    values.push_back(value);
-  }
-  if (values.size() != 4)
-    throw Error("--rect " + text + ": expected four numbers u0,v0,u1,v1 (pixels), got " +
-                std::to_string(values.size()));
-  return {values[0], values[1], values[2], values[3]};
-}
-
-std::string rectText(const PixelRect& r) {
-  std::ostringstream out;
-  out << std::fixed << std::setprecision(1) << "[" << r.u_min << ", " << r.v_min << ", " << r.u_max
-      << ", " << r.v_max << "]";
-  return out.str();
-}
-
-/// The box of `rect` in the frame's own pixels, seen by the frame's `camera`: wholly outside
-/// the image is an error, partly outside is clipped to it.
-BoxPrompt frameBox(const std::string& file, const PinholeCamera& camera, const PixelRect& rect) {
-  try {
-    return clippedPixelBox(camera, rect);
-  } catch (const Error& error) {
-    std::string message = error.what();
-    if (message.rfind("box 0: ", 0) == 0) message = message.substr(7);
-    throw Error(file + ": the box " + rectText(rect) + " does not fit the frame: " + message);
-  }
-}
-
-/// The OpenNI2 source of CAPTURE: an .oni recording (its path) or "openni2:[URI]" (a live
-/// device: the first one, or the one of URI); none for PCD captures.
-std::optional<std::string> openNI2Source(const std::string& input) {
-  if (input.rfind("openni2:", 0) == 0) return input.substr(8);
-  std::string extension = fs::path(input).extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(), ::tolower);
-  if (extension == ".oni") return input;
-  return std::nullopt;
-}
 
 /// The frames of CAPTURE: a folder of .pcd (sorted by name) or one .pcd file.
 std::vector<std::string> captureFrames(const std::string& input) {
@@ -105,27 +52,6 @@ struct FrameResult {
   nlohmann::json report;
 };
 
-/// The object's faces as a mesh of their own, with every field of the frame's points: what
-/// extractFaces gives of the whole frame's organizedPolygonMesh (vertices numbered in the order
-/// the faces first use them).
-pcl::PolygonMesh objectMesh(const Frame& frame, const std::vector<std::int32_t>& triangles) {
-  std::unordered_map<std::int32_t, std::uint32_t> index_of;
-  Frame vertices;
-  vertices.header = frame.header;
-  pcl::PolygonMesh object;
-  object.header = frame.header;
-  object.polygons.resize(triangles.size() / 3);
-  for (std::size_t k = 0; k < triangles.size(); ++k) {
-    const auto [at, added] = index_of.try_emplace(triangles[k], std::uint32_t(vertices.size()));
-    if (added) vertices.push_back(frame[triangles[k]]);
-    object.polygons[k / 3].vertices.push_back(at->second);
-  }
-  vertices.width = std::uint32_t(vertices.size());
-  vertices.height = 1;
-  pcl::toPCLPointCloud2(vertices, object.cloud);
-  return object;
-}
-
 /// One frame through the organized-frame path (organized_frame.h: the labels of the whole-frame
 /// mesh and GrabCut3DMesh, from the box's pixels); `read_seconds` is the time the frame took to
 /// arrive. The report gives the stages' seconds: read, mesh, graph, cut, write.
@@ -140,20 +66,9 @@ FrameResult processFrame(std::size_t index, const std::string& file, const Frame
     throw Error(file + ": " + error.what());
   }
   const FollowStep& step = *found;
-  const BoxPrompt& box = step.box;
-  const OrganizedFrameResult& result = step.cut;
-  const SegmentationResult& segmentation = result.segmentation;
-  if (segmentation.initial_foreground == 0 && lost_is_error)
-    throw Error(file + ": no surface of the frame lies inside the box " + rectText(box.rect));
-  const std::vector<std::uint8_t>& object = result.mask;
-  pcl::Indices object_indices;
-  FrameResult out;
-  std::int64_t valid_points = 0;
-  for (std::size_t i = 0; i < object.size(); ++i) {
-    valid_points += std::isfinite((*frame)[i].z);
-    if (!object[i]) continue;
-    object_indices.push_back(pcl::index_t(i));
-  }
+  if (step.cut.segmentation.initial_foreground == 0 && lost_is_error)
+    throw Error(file + ": no surface of the frame lies inside the box " +
+                apps::rectText(step.box.rect));
   const double seconds = watch.lap();
 
   // The first frame is segmented before the output folder is made: a box that gives nothing
@@ -163,48 +78,9 @@ FrameResult processFrame(std::size_t index, const std::string& file, const Frame
     fs::create_directories(folder, error);
     if (!fs::is_directory(folder)) throw Error(folder + ": cannot create the output folder");
   }
-  const std::string stem = folder + "/frame_" + std::to_string(index);
-  saveMeshPLY(stem + ".object.ply", objectMesh(*frame, result.object_triangles));
-  Frame object_cloud;
-  pcl::copyPointCloud(*frame, object_indices, object_cloud);
-  savePCD(stem + ".object.pcd", object_cloud);
-  writeLabels(stem + ".labels.txt", object);
-  writeFrameImage(stem + ".png", *frame, object, box.rect);
+  apps::writeFrameOutputs(folder, index, *frame, step);
   const double write_seconds = watch.lap();
-
-  auto stage = [&](const char* name) {
-    double total = 0.0;
-    for (const auto& [stage_name, stage_seconds] : result.timings)
-      if (stage_name == name) total += stage_seconds;
-    return total;
-  };
-  nlohmann::json timings = {{"read", read_seconds},    {"mesh", stage("mesh") + stage("region")},
-                            {"graph", stage("graph")}, {"cut", stage("cut")},
-                            {"mask", stage("mask")},   {"write", write_seconds}};
-  out.report = {
-      {"frame", index},
-      {"file", file},
-      {"width", frame->width},
-      {"height", frame->height},
-      {"rect", {box.rect.u_min, box.rect.v_min, box.rect.u_max, box.rect.v_max}},
-      {"points", valid_points},
-      {"window",
-       {result.window.u_begin, result.window.v_begin, result.window.u_end, result.window.v_end}},
-      {"whole_frame", result.whole_frame},
-      {"window_faces", result.window_faces},
-      {"region_faces", result.region_faces},
-      {"object_seeds", result.object_seeds},
-      {"faces_in_box", segmentation.initial_foreground},
-      {"object_faces", segmentation.object_nodes},
-      {"object_points", object_indices.size()},
-      {"iterations", segmentation.iterations},
-      {"fallback", segmentation.fallback},
-      {"lost", object_indices.empty()},
-      {"hidden", step.hidden},
-      {"hidden_reason", step.reason},
-      {"seconds", seconds},
-      {"timings", timings}};
-  return out;
+  return {apps::frameReport(index, file, *frame, step, seconds, read_seconds, write_seconds)};
 }
 
 }  // namespace
@@ -276,7 +152,7 @@ int runCapture(const std::vector<std::string>& arguments) {
                              return a == "--frame" || a.rfind("--frame=", 0) == 0;
                            }) != arguments.end();
   if (all && frame_given) throw Error("--frame and --all exclude each other");
-  PixelRect rect = parseRect(rect_text);
+  PixelRect rect = apps::parseRect(rect_text);
 
   // Everything about the first frame is read and checked before anything is written.
   nlohmann::json report = {{"input", input},
@@ -292,7 +168,7 @@ int runCapture(const std::vector<std::string>& arguments) {
   // folder is created, so a bad box writes nothing; later ones follow the object.
   auto process = [&](std::size_t index, const std::string& name, const Frame::Ptr& frame,
                      const PinholeCamera& camera, double read_seconds) {
-    if (processed == 0) frameBox(name, camera, rect);
+    if (processed == 0) apps::frameBox(name, camera, rect);
     FrameResult result;
     try {
       result =
@@ -311,7 +187,7 @@ int runCapture(const std::vector<std::string>& arguments) {
     std::cout << "frame " << index << " (" << name << "): object "
               << result.report["object_points"].get<std::int64_t>() << " points, "
               << result.report["seconds"].get<double>() << " s, box "
-              << rectText({box[0], box[1], box[2], box[3]});
+              << apps::rectText({box[0], box[1], box[2], box[3]});
     if (result.report["hidden"].get<bool>())
       std::cout << " (hidden: " << result.report["hidden_reason"].get<std::string>()
                 << "; the box stays)";
@@ -320,7 +196,7 @@ int runCapture(const std::vector<std::string>& arguments) {
     writeTextFileAtomically(folder + "/report.json", report.dump(2) + "\n");
   };
 
-  if (const auto source = openNI2Source(input)) {
+  if (const auto source = apps::openNI2Source(input)) {
     // A recording or a live device, frame by frame as OpenNI2 delivers them. A frame's read
     // time: from the end of the previous frame's work (or the start) to its copy here.
     Stopwatch since_last, since_first;

@@ -57,10 +57,15 @@ void RgbImage::line(double x0, double y0, double x1, double y1, const Rgb& colou
 
 void RgbImage::writePNG(const std::string& path) const {
   vtkNew<vtkImageData> image;
+  copyTo(image);
+  apps::writePNG(image, path);
+}
+
+void RgbImage::copyTo(vtkImageData* image) const {
   image->SetDimensions(width_, height_, 1);
   image->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
   std::memcpy(image->GetScalarPointer(), pixels_.data(), pixels_.size() * sizeof(Rgb));
-  apps::writePNG(image, path);
+  image->Modified();
 }
 
 RgbImage frameImage(const pcl::PointCloud<pcl::PointXYZRGBA>& frame, double brightness,

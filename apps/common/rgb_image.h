@@ -44,6 +44,8 @@ class RgbImage {
 
   /// As writePNG.
   void writePNG(const std::string& path) const;
+  /// Makes `image` a width x height RGB image (unsigned char) of these pixels.
+  void copyTo(vtkImageData* image) const;
 
  private:
   int width_, height_;
