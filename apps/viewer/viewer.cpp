@@ -12,7 +12,6 @@
 
 #include <vtkCamera.h>
 #include <vtkCommand.h>
-#include <vtkInteractorEventRecorder.h>
 #include <vtkNew.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderWindowInteractor.h>
@@ -22,8 +21,10 @@
 #include <boost/program_options.hpp>
 
 #include "box_style.h"
+#include "capture_viewer.h"
 #include "command_line.h"
 #include "cut_worker.h"
+#include "event_log.h"
 #include "grabcut3d/algorithm/error.h"
 #include "grabcut3d/io/mesh_io.h"
 #include "grabcut3d/io/prompt_io.h"
@@ -150,11 +151,7 @@ class Viewer {
   void replay(vtkRenderWindowInteractor* interactor, const std::string& log) {
     const unsigned long observer =
         interactor->AddObserver(vtkCommand::AnyEvent, this, &Viewer::beforeReplayedEvent, 1.0f);
-    vtkNew<vtkInteractorEventRecorder> player;
-    player->SetInteractor(interactor);
-    player->SetFileName(log.c_str());
-    player->Play();
-    player->SetInteractor(nullptr);
+    replayEventLog(interactor, log);
     interactor->RemoveObserver(observer);
     finishCut();
   }
@@ -474,14 +471,20 @@ int run(int argc, char** argv) {
               replay_path, record_path, hold_stage, out_dir = ".";
   int width = 1024, height = 768;
   bool exit_after = false;
+  CaptureViewerOptions capture;
   po::options_description options(
       "usage: grabcut3d_viewer [SCENE] [--prompt PROMPT.json] [--out DIR]\n"
       "       grabcut3d_viewer SCENE --prompt PROMPT.json --screenshot OUT.png --exit\n"
-      "       grabcut3d_viewer SCENE [--view VIEW.json] --replay EVENTS.log [--exit]\n\n"
+      "       grabcut3d_viewer SCENE [--view VIEW.json] --replay EVENTS.log [--exit]\n"
+      "       grabcut3d_viewer --capture CAPTURE [--rect u0,v0,u1,v1] [--paused] [--fps F] "
+      "[--out DIR]\n\n"
       "Shows SCENE (.ply, .obj, .off, .stl, .vtk, .vtp; default: the bundled demo scene\n" +
       std::string(GRABCUT3D_DEMO_SCENE) +
       ").\nPress b and drag a rectangle around an object: it is segmented at once (3D GrabCut).\n"
-      "Press h in the window for all keys.\n\noptions");
+      "Press h in the window for all keys.\n"
+      "--capture shows a depth capture (an OpenNI2 recording .oni, or openni2:[URI] for a live\n"
+      "device) frame by frame: drag a box on the image, and the object is segmented and followed\n"
+      "through the next frames; s saves the frame's object as grabcut3d capture does.\n\noptions");
   options.add_options()("help,h", "show this help")(
       "scene", po::value(&scene_path), "scene mesh (also the first positional argument)")(
       "prompt", po::value(&prompt_path),
@@ -493,7 +496,15 @@ int run(int argc, char** argv) {
       "record", po::value(&record_path), "record the session's events into this log")(
       "exit", po::bool_switch(&exit_after), "exit after the prompt, replay and screenshot")(
       "width", po::value(&width)->default_value(width), "window width (without prompt or view)")(
-      "height", po::value(&height)->default_value(height), "window height");
+      "height", po::value(&height)->default_value(height), "window height")(
+      "capture", po::value(&capture.input),
+      "show this depth capture (.oni recording, openni2:[URI]) instead of a scene")(
+      "rect", po::value(&capture.rect),
+      "--capture: follow the object in this box u0,v0,u1,v1 (pixels) from the first frame")(
+      "paused", po::bool_switch(&capture.paused), "--capture: start paused (space plays)")(
+      "fps", po::value(&capture.fps)->default_value(capture.fps, "30"),
+      "--capture: a recording's frames a second at most while playing (0: as fast as they are "
+      "processed)");
   // For the tests of a box drawn while a cut runs: each cut pauses as this stage starts until a
   // new cut cancels it or something waits for it (a save, the end of a replay).
   po::options_description hidden;
@@ -508,6 +519,19 @@ int run(int argc, char** argv) {
     throw Error("--width and --height must lie in [64, 8192]");
   }
   if (!record_path.empty() && exit_after) throw Error("--record needs an interactive session");
+  if (values.count("capture")) {
+    if (values.count("scene") || !prompt_path.empty() || !view_path.empty() || !hold_stage.empty())
+      throw Error(
+          "--capture shows a capture: it takes no SCENE, --prompt, --view or --hold-cut-at");
+    capture.out = out_dir;
+    capture.replay = replay_path;
+    capture.record = record_path;
+    capture.screenshot = screenshot_path;
+    capture.exit_after = exit_after;
+    return runCaptureViewer(capture);
+  }
+  if (values.count("rect") || capture.paused || !values["fps"].defaulted())
+    throw Error("--rect, --paused and --fps need --capture");
 
   // Everything is read and checked before the window opens.
   std::vector<BoxPrompt> boxes, view_boxes;
@@ -571,18 +595,7 @@ int run(int argc, char** argv) {
     interactor->Start();
     return 0;
   }
-  // The log appears whole when the session ends (a quit key is not recorded).
-  writeFileAtomically(record_path, [&](const std::string& temporary_path) {
-    vtkNew<vtkInteractorEventRecorder> recorder;
-    recorder->SetInteractor(interactor);
-    recorder->SetFileName(temporary_path.c_str());
-    recorder->On();
-    recorder->Record();
-    interactor->Start();
-    recorder->Stop();
-    recorder->Off();
-    recorder->SetInteractor(nullptr);
-  });
+  recordSession(interactor, record_path);
   std::cout << "events recorded to " << record_path << "\n";
   return 0;
 }
