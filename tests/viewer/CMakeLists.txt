@@ -9,7 +9,8 @@ vtk_module_autoinit(TARGETS test_viewer MODULES VTK::RenderingCore VTK::Renderin
 if(GRABCUT3D_BUILD_APPS)
   add_executable(test_viewer_apps test_viewer_apps.cpp)
   target_link_libraries(test_viewer_apps PRIVATE
-    grabcut3d::viewer grabcut3d::synthetic grabcut3d::evaluation grabcut3d::io VTK::IOImage
+    grabcut3d::viewer grabcut3d::synthetic grabcut3d::evaluation grabcut3d::io grabcut3d::cloud
+    VTK::IOImage
     GTest::gtest_main)
   target_compile_definitions(test_viewer_apps PRIVATE
     GRABCUT3D_VIEWER_EXE="$<TARGET_FILE:grabcut3d_viewer_app>"
@@ -24,7 +25,7 @@ if(GRABCUT3D_BUILD_APPS)
     set(display_prefix)
   endif()
   foreach(case ReplayedRubberBand ReplayedClicks SecondBox BoxDrawnDuringACut Screenshot
-                VertexColours BadInput)
+                VertexColours BadInput CaptureReplay CaptureDepthOnly CaptureBadInput)
     add_test(NAME viewer_apps.${case}
       COMMAND ${display_prefix} $<TARGET_FILE:test_viewer_apps> --gtest_filter=*.${case}*)
     set_tests_properties(viewer_apps.${case} PROPERTIES TIMEOUT 300 RESOURCE_LOCK xvfb LABELS viewer)

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -21,10 +22,12 @@
 #include <vtkPolyData.h>
 
 #include "grabcut3d/algorithm/mesh_graph.h"
+#include "grabcut3d/cloud/oni_recording.h"
 #include "grabcut3d/evaluation/binary_scores.h"
 #include "grabcut3d/io/mesh_io.h"
 #include "grabcut3d/io/prompt_io.h"
 #include "grabcut3d/mesh/mesh_conversion.h"
+#include "grabcut3d/synthetic/synthetic_frame.h"
 #include "grabcut3d/synthetic/synthetic_scene.h"
 #include "grabcut3d/viewer/scene_view.h"
 
@@ -539,6 +542,187 @@ TEST_F(ViewerApps, BadInputExitsWithStatusTwoNamingTheProblemAndWritesNothing) {
         << c.command << ": " << readText(out + "/err.log");
   }
   EXPECT_FALSE(exists(out + "/never.png"));
+}
+
+/// The 0/1 labels of a labels file with one line per pixel; `object`: the truth file's id
+/// that counts as 1 (the rest 0).
+std::vector<std::uint8_t> readPixelLabels(const std::string& path, int object = 1) {
+  std::ifstream in(path);
+  std::vector<std::uint8_t> labels;
+  for (int label = 0; in >> label;) labels.push_back(label == object);
+  return labels;
+}
+
+/// grabcut3d_viewer --capture on a generated recording (`grabcut3d generate --frames 12 --oni`,
+/// the camera turning about object 1, per-pixel truth per frame): a replayed drag around the
+/// object on frame 0, eight ticks of the play clock, s. A replay lets each frame be read and
+/// followed before the next event, and each TimerEvent of the log advances one frame, so the
+/// saved frame is frame 8 on any machine.
+TEST_F(ViewerApps, CaptureReplayFollowsTheObjectAndSavesTheFrame) {
+  const std::string out = folder_ + "/capture";
+  ASSERT_EQ(::mkdir(out.c_str(), 0755), 0);
+  ASSERT_EQ(run(kCli + " generate --out '" + out + "/rec' --faces 40000 --objects 3 --seed 2 " +
+                    "--frames 12 --oni",
+                out + "/generate.log"),
+            0)
+      << readText(out + "/generate.log");
+  const std::string frames = out + "/rec/frames";
+  std::istringstream rect_text(readText(frames + "/rect.txt"));
+  int u0 = 0, v0 = 0, u1 = 0, v1 = 0;
+  char comma = 0;
+  rect_text >> u0 >> comma >> v0 >> comma >> u1 >> comma >> v1;
+  ASSERT_GT(u1, u0);
+  constexpr int kHeight = 480;  // the generated frames are 640 x 480: the window's size
+  EventLog events;
+  events.boxDrag(u0, kHeight - 1 - v0, u1, kHeight - 1 - v1);
+  for (int tick = 0; tick < 8; ++tick) events.text << "TimerEvent 10 10 0 0 0 0\n";
+  events.key('s');
+  events.write(out + "/events.log");
+  const std::string saved = out + "/saved";
+  ASSERT_EQ(run(kViewer + " --capture '" + frames + "/capture.oni' --replay '" + out +
+                    "/events.log' --out '" + saved + "' --screenshot '" + out + "/shot.png' --exit",
+                out + "/viewer.log"),
+            0)
+      << readText(out + "/viewer.log");
+  const std::string log = readText(out + "/viewer.log");
+  EXPECT_NE(log.find("box [" + std::to_string(u0) + ".0, " + std::to_string(v0) + ".0, " +
+                     std::to_string(u1) + ".0, " + std::to_string(v1) + ".0] on frame 0"),
+            std::string::npos)
+      << log;
+  EXPECT_NE(log.find("frame 0: object "), std::string::npos) << log;
+
+  // One frame saved, a followed one: frame 8, with capture's files and report.
+  int saved_frame = -1;
+  for (int n = 0; n < 12; ++n)
+    if (exists(saved + "/frame_" + std::to_string(n) + ".report.json")) {
+      EXPECT_EQ(saved_frame, -1) << "two frames saved";
+      saved_frame = n;
+    }
+  ASSERT_EQ(saved_frame, 8) << log;
+  const std::string stem = saved + "/frame_8";
+  for (const char* suffix : {".object.ply", ".object.pcd", ".labels.txt", ".png"})
+    EXPECT_TRUE(exists(stem + suffix)) << stem << suffix;
+  const std::vector<std::uint8_t> labels = readPixelLabels(stem + ".labels.txt");
+  const std::vector<std::uint8_t> truth = readPixelLabels(frames + "/frame_008.truth.txt");
+  ASSERT_EQ(labels.size(), 640u * 480u);
+  ASSERT_EQ(truth.size(), labels.size());
+  const double iou = scoreBinary(labels, truth).iou();
+  EXPECT_GT(iou, 0.9);
+  std::int64_t object_pixels = 0;
+  for (std::uint8_t label : labels) object_pixels += label;
+  const std::string report = readText(stem + ".report.json");
+  EXPECT_NE(report.find("\"object_points\": " + std::to_string(object_pixels)), std::string::npos)
+      << report;
+  EXPECT_NE(report.find("\"frame\": 8"), std::string::npos) << report;
+  // The object's faces: a PLY with faces.
+  EXPECT_GT(loadMesh(stem + ".object.ply").polygons.size(), 100u);
+
+  // The window shows frame 8 as the saved picture shows it (but for the text lines).
+  const Image shot(out + "/shot.png"), picture(stem + ".png");
+  ASSERT_EQ(shot.width, 640);
+  ASSERT_EQ(shot.height, 480);
+  ASSERT_EQ(picture.width, 640);
+  int same = 0, compared = 0;
+  for (int v = 40; v < shot.height - 60; ++v)
+    for (int u = 0; u < shot.width; ++u) {
+      const Rgb a = shot.at(u, v), b = picture.at(u, v);
+      ++compared;
+      same +=
+          std::abs(a[0] - b[0]) <= 2 && std::abs(a[1] - b[1]) <= 2 && std::abs(a[2] - b[2]) <= 2;
+    }
+  EXPECT_GE(same, 0.99 * compared) << same << " of " << compared << " pixels as saved";
+  std::cout << "capture replay: frame " << saved_frame << " saved, IoU " << iou << ", "
+            << object_pixels << " object pixels\n";
+}
+
+/// The object orange blended over any grey (the picture's 2 / 3 orange): red well above green,
+/// green above blue.
+bool blendedOrange(const Rgb& c) {
+  return c[0] > c[1] + 60 && c[1] > c[2] + 20;
+}
+
+/// A depth-only recording (no colour stream) is shown shaded by depth: grey pixels, nearer
+/// brighter, and the object in the box orange.
+TEST_F(ViewerApps, CaptureDepthOnlyRecordingIsShadedByDepth) {
+  const std::string out = folder_ + "/depth_only";
+  ASSERT_EQ(::mkdir(out.c_str(), 0755), 0);
+  const BoxPrompt& loose = scene_->objects[0].loose_box;
+  std::vector<DepthColourFrame> recording(2);
+  for (int k = 0; k < 2; ++k) {
+    const SyntheticFrame frame = renderSyntheticFrame(*scene_, loose.camera, 1.0, 7 + k);
+    recording[k].width = loose.camera.width;
+    recording[k].height = loose.camera.height;
+    recording[k].depth_mm = frame.depth_mm;  // and no rgb
+  }
+  writeOniRecording(out + "/depth.oni", recording, loose.camera);
+  const PixelRect& r = loose.rect;
+  std::ostringstream rect;
+  rect << int(std::floor(r.u_min)) << "," << int(std::floor(r.v_min)) << ","
+       << int(std::ceil(r.u_max)) << "," << int(std::ceil(r.v_max));
+  ASSERT_EQ(run(kViewer + " --capture '" + out + "/depth.oni' --rect " + rect.str() +
+                    " --screenshot '" + out + "/shot.png' --exit",
+                out + "/viewer.log"),
+            0)
+      << readText(out + "/viewer.log");
+  EXPECT_NE(readText(out + "/viewer.log").find("shaded by depth"), std::string::npos);
+  const Image shot(out + "/shot.png");
+  ASSERT_EQ(shot.width, loose.camera.width);
+  int grey = 0, orange = 0, coloured = 0, brightest = 0, darkest = 255;
+  // Below the help line and above the status lines.
+  for (int v = 40; v < shot.height - 60; ++v)
+    for (int u = 0; u < shot.width; ++u) {
+      const Rgb c = shot.at(u, v);
+      const bool in_box =
+          u >= r.u_min - 3 && u <= r.u_max + 3 && v >= r.v_min - 3 && v <= r.v_max + 3;
+      if (blendedOrange(c)) {
+        orange += 1;
+      } else if (!in_box && c[0] == c[1] && c[1] == c[2]) {
+        grey += 1;
+        brightest = std::max<int>(brightest, c[0]);
+        darkest = std::min<int>(darkest, c[0]);
+      } else if (!in_box) {
+        coloured += 1;
+      }
+    }
+  EXPECT_EQ(coloured, 0) << "pixels outside the box that are not grey";
+  EXPECT_GT(grey, 10000);
+  EXPECT_GT(brightest - darkest, 100) << "shaded by depth: " << darkest << " to " << brightest;
+  EXPECT_GT(orange, 1000) << "the object in the box";
+}
+
+TEST_F(ViewerApps, CaptureBadInputExitsWithStatusTwoNamingItAndWritesNothing) {
+  const std::string out = folder_ + "/capture_bad";
+  ASSERT_EQ(::mkdir(out.c_str(), 0755), 0);
+  // A short recording, and a file that only looks like one.
+  const BoxPrompt& loose = scene_->objects[0].loose_box;
+  const SyntheticFrame frame = renderSyntheticFrame(*scene_, loose.camera, 1.0, 3);
+  DepthColourFrame recorded;
+  recorded.width = loose.camera.width;
+  recorded.height = loose.camera.height;
+  recorded.depth_mm = frame.depth_mm;
+  writeOniRecording(out + "/one.oni", {recorded}, loose.camera);
+  writeTextFileAtomically(out + "/junk.oni", "not a recording\n");
+  const std::string never = " --out '" + out + "/never' --exit";
+  const std::string one = kViewer + " --capture '" + out + "/one.oni'";
+  struct Case {
+    std::string command, phrase;
+  };
+  const std::vector<Case> cases = {
+      {kViewer + " --capture '" + out + "/none.oni'" + never, "none.oni"},
+      {kViewer + " --capture '" + folder_ + "/scene.ply'" + never, "scene.ply: not a capture"},
+      {kViewer + " --capture '" + out + "/junk.oni'" + never, "junk.oni"},
+      {one + " --rect 700,500,800,600" + never, "[700.0, 500.0, 800.0, 600.0] does not fit"},
+      {one + " --rect 1,2,3" + never, "--rect 1,2,3"},
+      {one + " '" + folder_ + "/scene.ply'" + never, "takes no SCENE"},
+      {kViewer + " '" + folder_ + "/scene.ply' --rect 1,2,3,4" + never, "need --capture"},
+      {one + " --replay '" + out + "/none.log'" + never, "none.log"},
+  };
+  for (const Case& c : cases) {
+    EXPECT_EQ(run(c.command, out + "/err.log"), 2) << c.command;
+    EXPECT_NE(readText(out + "/err.log").find(c.phrase), std::string::npos)
+        << c.command << ": " << readText(out + "/err.log");
+  }
+  EXPECT_FALSE(exists(out + "/never"));
 }
 
 }  // namespace
