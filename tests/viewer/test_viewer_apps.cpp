@@ -633,6 +633,27 @@ TEST_F(ViewerApps, CaptureReplayFollowsTheObjectAndSavesTheFrame) {
   EXPECT_GE(same, 0.99 * compared) << same << " of " << compared << " pixels as saved";
   std::cout << "capture replay: frame " << saved_frame << " saved, IoU " << iou << ", "
             << object_pixels << " object pixels\n";
+
+  // --paused: the ticks advance nothing; n steps one frame each (and the box is followed).
+  EventLog paused;
+  paused.boxDrag(u0, kHeight - 1 - v0, u1, kHeight - 1 - v1);
+  for (int tick = 0; tick < 5; ++tick) paused.text << "TimerEvent 10 10 0 0 0 0\n";
+  paused.key('n');
+  paused.key('n');
+  paused.key('s');
+  paused.write(out + "/paused.log");
+  const std::string stepped = out + "/stepped";
+  ASSERT_EQ(run(kViewer + " --capture '" + frames + "/capture.oni' --paused --replay '" + out +
+                    "/paused.log' --out '" + stepped + "' --exit",
+                out + "/paused.txt"),
+            0)
+      << readText(out + "/paused.txt");
+  EXPECT_TRUE(exists(stepped + "/frame_2.report.json")) << readText(out + "/paused.txt");
+  EXPECT_FALSE(exists(stepped + "/frame_3.report.json"));
+  EXPECT_GT(scoreBinary(readPixelLabels(stepped + "/frame_2.labels.txt"),
+                        readPixelLabels(frames + "/frame_002.truth.txt"))
+                .iou(),
+            0.9);
 }
 
 /// The object orange blended over any grey (the picture's 2 / 3 orange): red well above green,
