@@ -4,15 +4,12 @@
 # (capture_viewer.h), read and followed on a thread of its own (capture_worker.h).
 find_package(VTK 9.1 REQUIRED COMPONENTS
   InteractionStyle RenderingCore RenderingFreeType RenderingOpenGL2)
-find_package(X11 REQUIRED)  # the capture view's window gets a display connection of its own
 add_executable(grabcut3d_viewer_app
   viewer.cpp box_style.cpp cut_worker.cpp event_log.cpp capture_viewer.cpp capture_worker.cpp)
 set_target_properties(grabcut3d_viewer_app PROPERTIES OUTPUT_NAME grabcut3d_viewer)
 target_link_libraries(grabcut3d_viewer_app PRIVATE
   grabcut3d::core grabcut3d::viewer grabcut3d_app_common grabcut3d_app_capture
-  VTK::InteractionStyle VTK::RenderingCore VTK::RenderingFreeType VTK::RenderingOpenGL2
-  ${X11_X11_LIB})
-target_include_directories(grabcut3d_viewer_app PRIVATE ${X11_X11_INCLUDE_PATH})
+  VTK::InteractionStyle VTK::RenderingCore VTK::RenderingFreeType VTK::RenderingOpenGL2)
 target_compile_definitions(grabcut3d_viewer_app PRIVATE
   GRABCUT3D_DEMO_SCENE="${PROJECT_SOURCE_DIR}/datasets/demo/scene.ply")
 target_compile_options(grabcut3d_viewer_app PRIVATE -Wall -Wextra)

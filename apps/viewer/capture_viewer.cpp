@@ -10,7 +10,6 @@
 #include <filesystem>
 #include <iostream>
 #include <sstream>
-#include <thread>
 
 #include <vtkActor2D.h>
 #include <vtkCommand.h>
@@ -32,33 +31,8 @@
 #include "grabcut3d/io/mesh_io.h"
 #include "grabcut3d/viewer/scene_view.h"
 
-// Last: Xlib's macros (None, Status, ...) clash with VTK's and PCL's names.
-#include <X11/Xlib.h>
-
 namespace grabcut3d::viewer {
 namespace {
-
-/// An X display connection of the window's own, closed after the window and the interactor
-/// (declared before them). requireDisplay's check connects and leaves; when it was the display's
-/// only client, Xvfb resets as it leaves, and a connection made during the reset is refused
-/// (XOpenDisplay fails with ECONNRESET, and VTK's interactor then crashes in XSync: seen in 1 of
-/// 6 runs under xvfb-run here, as a capture's first frame is read in a few milliseconds). So
-/// the connection is retried for up to a second.
-struct DisplayConnection {
-  ::Display* display = nullptr;
-  DisplayConnection() {
-    for (int attempt = 0; attempt < 50 && !display; ++attempt) {
-      display = XOpenDisplay(nullptr);
-      if (!display) std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-    if (!display) throw Error("cannot connect to the X display; run it under xvfb-run -a");
-  }
-  ~DisplayConnection() {
-    if (display) XCloseDisplay(display);
-  }
-  DisplayConnection(const DisplayConnection&) = delete;
-  DisplayConnection& operator=(const DisplayConnection&) = delete;
-};
 
 constexpr const char* kHelpLine =
     "drag a box  space play/pause  n next  r drop  s save  h help  q quit";
@@ -414,7 +388,6 @@ int runCaptureViewer(const CaptureViewerOptions& options) {
       throw Error(name + ": no surface of the frame lies inside the box " + apps::rectText(*rect));
   }
   requireDisplay();
-  DisplayConnection connection;
 
   const int width = int(first->frame->width), height = int(first->frame->height);
   std::cout << options.input << ": " << width << " x " << height << " frames"
@@ -422,7 +395,6 @@ int runCaptureViewer(const CaptureViewerOptions& options) {
   CaptureViewer viewer(worker, options, live);
   viewer.show(std::move(*first));
   vtkRenderWindow* window = viewer.window();
-  window->SetDisplayId(connection.display);
   window->SetWindowName(("grabcut3d viewer: " + options.input).c_str());
   window->SetMultiSamples(0);
   if (options.exit_after && options.replay.empty()) window->SetOffScreenRendering(1);

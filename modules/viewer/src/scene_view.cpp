@@ -317,12 +317,17 @@ void requireDisplay() {
   const std::string advice =
       "VTK 9.1 of Debian renders through GLX, even offscreen: run it under xvfb-run -a";
   if (!display || !*display) throw Error("no X display (DISPLAY is not set); " + advice);
-  // VTK aborts the process when it cannot connect: try first, and fail with a message.
-  Display* connection = XOpenDisplay(nullptr);
+  // VTK aborts the process when it cannot connect: try first, and fail with a message. The
+  // connection stays open for the process: were it the display's only client, its close would
+  // make Xvfb reset, and VTK's own connection, made a few milliseconds later, would be refused
+  // during the reset (ECONNRESET: "bad X server connection", abort, or a crash in XSync; seen in
+  // about 1 of 6 runs of the viewer and of render under xvfb-run -a).
+  static Display* connection = nullptr;
+  if (connection) return;
+  connection = XOpenDisplay(nullptr);
   if (!connection) {
     throw Error("cannot connect to the X display '" + std::string(display) + "'; " + advice);
   }
-  XCloseDisplay(connection);
 }
 
 }  // namespace grabcut3d

@@ -78,6 +78,8 @@ void writeWindowPNG(vtkRenderWindow* window, const std::string& path);
 
 /// Throws Error unless an X display is set and reachable (VTK 9.1 of Debian renders through GLX
 /// only, even offscreen, and aborts the process without one): the message suggests xvfb-run -a.
+/// The connection it makes stays open until the process exits, so that the display keeps a
+/// client (Xvfb resets when its last client leaves, and refuses connections meanwhile).
 void requireDisplay();
 
 }  // namespace grabcut3d
