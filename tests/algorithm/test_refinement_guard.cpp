@@ -78,6 +78,7 @@ TEST(RefinementGuard, TheVisibleSpanCountsOnlyWhatTheBoxCameraSees) {
   NodeMask near(points.size(), 0), far(points.size(), 0);
   for (std::size_t i = 0; i < points.size(); ++i) (i < 400 ? near : far)[i] = 1;
   Parameters::Guard parameters{0.5, 0.2};
+  parameters.visible_span = false;
   const RefinementGuard whole(points, all, boxes, parameters, 0.05);
   EXPECT_NEAR(whole.span(far), 10.0 / 39.0, 1e-9);  // the hidden plate's extent, in pixels
   parameters.visible_span = true;

@@ -73,13 +73,14 @@ TEST(GrabCut3DMesh, ADepthReachKeepsEveryObjectOfTheGeneratedScene) {
   const SyntheticScene scene = generateSyntheticScene(spec);
   GrabCut3DMesh grabcut;
   grabcut.setInputMesh(std::make_shared<pcl::PolygonMesh>(polygonMeshFromArrays(scene.mesh)));
-  Parameters reach;
+  Parameters whole, reach;  // the whole frustum, and the reach (the default)
+  whole.frustum.depth_reach = 0.0;
   reach.frustum.depth_reach = 2.0;
   int reached = 0;  // objects whose F the reach cut
   for (const SyntheticObject& object : scene.objects) {
     grabcut.setBoxes({object.loose_box});
     pcl::PointIndices faces;
-    grabcut.setParameters(Parameters());
+    grabcut.setParameters(whole);
     grabcut.segment(faces);
     const std::int64_t whole_frustum = grabcut.getResult().initial_foreground;
     grabcut.setParameters(reach);

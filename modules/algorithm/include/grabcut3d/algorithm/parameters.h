@@ -64,8 +64,8 @@ struct Parameters {
   struct Frustum {
     /// F keeps the frustum's nodes at most this times the box's size behind the median depth
     /// of the surface a box's camera sees (withinDepthReach); 0: the whole frustum, as in the
-    /// paper. Off by default: it cuts objects deeper than the box is wide (docs/parameters.md).
-    double depth_reach = 0.0;
+    /// paper. 2: chosen by cross-validation (docs/parameters.md).
+    double depth_reach = 2.0;
   };
 
   /// The box as a constraint on the refinement (refinement_guard.h).
@@ -76,7 +76,7 @@ struct Parameters {
     double fallback_span = 0.2;
     /// Spans count only what the box's camera sees of the labels: an object hidden behind the
     /// surface the user framed (the far side of a model) is not what they framed.
-    bool visible_span = false;
+    bool visible_span = true;
   };
 
   /// Which max-flow solver cuts a network: IbfsMaxFlow for networks of at least ibfs_from_nodes
