@@ -5,7 +5,8 @@
 find_package(VTK 9.1 REQUIRED COMPONENTS
   InteractionStyle RenderingCore RenderingFreeType RenderingOpenGL2)
 add_executable(grabcut3d_viewer_app
-  viewer.cpp box_style.cpp cut_worker.cpp event_log.cpp capture_viewer.cpp capture_worker.cpp)
+  viewer.cpp box_style.cpp cut_worker.cpp event_log.cpp capture_viewer.cpp capture_worker.cpp
+  text_overlay.cpp)
 set_target_properties(grabcut3d_viewer_app PROPERTIES OUTPUT_NAME grabcut3d_viewer)
 target_link_libraries(grabcut3d_viewer_app PRIVATE
   grabcut3d::core grabcut3d::viewer grabcut3d_app_common grabcut3d_app_capture

@@ -20,7 +20,6 @@
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 #include <vtkTextActor.h>
-#include <vtkTextProperty.h>
 
 #include "box_style.h"
 #include "capture_frame.h"
@@ -30,6 +29,7 @@
 #include "grabcut3d/algorithm/stopwatch.h"
 #include "grabcut3d/io/mesh_io.h"
 #include "grabcut3d/viewer/scene_view.h"
+#include "text_overlay.h"
 
 namespace grabcut3d::viewer {
 namespace {
@@ -62,16 +62,7 @@ class CaptureViewer {
     image_mapper_->SetColorLevel(127.5);
     image_actor_->SetMapper(image_mapper_);
     renderer_->AddActor2D(image_actor_);
-    for (vtkTextActor* text : {status_.Get(), help_.Get()}) {
-      text->GetTextProperty()->SetFontSize(13);
-      text->GetTextProperty()->SetColor(0.95, 0.95, 0.95);
-      text->GetTextProperty()->SetFontFamilyToCourier();
-      text->GetTextProperty()->SetBackgroundColor(0.0, 0.0, 0.0);
-      text->GetTextProperty()->SetBackgroundOpacity(0.55);
-      renderer_->AddActor2D(text);
-    }
-    status_->SetDisplayPosition(10, 10);
-    help_->GetTextProperty()->SetVerticalJustificationToTop();
+    addTextOverlays(renderer_, status_, help_);
   }
 
   vtkRenderWindow* window() { return window_; }

@@ -17,7 +17,6 @@
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 #include <vtkTextActor.h>
-#include <vtkTextProperty.h>
 #include <boost/program_options.hpp>
 
 #include "box_style.h"
@@ -32,6 +31,7 @@
 #include "grabcut3d/viewer/scene_view.h"
 #include "grabcut3d/viewer/vtk_camera.h"
 #include "progress.h"
+#include "text_overlay.h"
 
 namespace grabcut3d::viewer {
 namespace {
@@ -107,16 +107,7 @@ class Viewer {
         view_(polyDataFromPolygonMesh(*mesh_)),
         out_(std::move(out_dir)) {
     window_->AddRenderer(view_.renderer());
-    for (vtkTextActor* text : {status_.Get(), help_.Get()}) {
-      text->GetTextProperty()->SetFontSize(13);
-      text->GetTextProperty()->SetColor(0.95, 0.95, 0.95);
-      text->GetTextProperty()->SetFontFamilyToCourier();
-      text->GetTextProperty()->SetBackgroundColor(0.0, 0.0, 0.0);
-      text->GetTextProperty()->SetBackgroundOpacity(0.55);
-      view_.renderer()->AddActor2D(text);
-    }
-    status_->SetDisplayPosition(10, 10);
-    help_->GetTextProperty()->SetVerticalJustificationToTop();
+    addTextOverlays(view_.renderer(), status_, help_);
     message_ =
         std::to_string(view_.numFaces()) + " faces: press b and drag a rectangle around an object";
     std::cout << view_.numFaces() << " faces\n";
