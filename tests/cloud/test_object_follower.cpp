@@ -140,6 +140,26 @@ TEST(ObjectFollower, AnObjectComingBackPartlyFromBehindANearerOneIsFoundWhole) {
   EXPECT_GT(whole_sum, part_sum + 2.0);  // nine frames: more than 0.2 a frame better
 }
 
+// The frustum's depth reach (on by default) bounds the first frame's cut, the user's box; the
+// later boxes come from the object's last pixels, which after the partial views of frames 52-62
+// frame a part of it (seed 6: the lid), and a reach measured from that part cut the body off
+// when it came back (frames 63-68: 0.00-0.68 with the reach kept, docs/evaluation.md). The gate
+// around the object's last extent bounds those cuts instead.
+TEST(ObjectFollower, LaterFramesAreBoundByTheObjectNotByTheDepthReach) {
+  const Recording recording(6);
+  Parameters parameters;
+  ASSERT_GT(parameters.frustum.depth_reach, 0.0);  // the first cut keeps the default reach
+  const Recording::View first = recording.frame(0);
+  ObjectFollower follower(userRect(first), parameters);
+  for (int k = 0; k <= 68; ++k) {
+    const Recording::View view = k == 0 ? first : recording.frame(k);
+    const FollowStep& step = follower.next(view.cloud, view.camera);
+    SCOPED_TRACE("frame " + std::to_string(k) + ": " + std::to_string(count(view.truth)) +
+                 " object pixels, found " + std::to_string(count(step.cut.mask)));
+    if (k >= 65) EXPECT_GE(iou(step.cut.mask, view.truth), 0.9);
+  }
+}
+
 TEST(ObjectFollower, TheFirstFrameIsTheSegmentersCutAndTheSameFramesGiveTheSameMasks) {
   const Recording recording;
   const std::vector<Recording::View> views = {recording.frame(0), recording.frame(1),

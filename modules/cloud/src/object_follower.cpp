@@ -58,7 +58,11 @@ struct ObjectFollower::Evidence {
 
 ObjectFollower::ObjectFollower(const PixelRect& first_rect, const Parameters& parameters,
                                const FollowParameters& follow)
-    : follow_(follow), rect_(first_rect), evidence_(std::make_unique<Evidence>()) {
+    : follow_(follow),
+      followed_parameters_(parameters),
+      rect_(first_rect),
+      evidence_(std::make_unique<Evidence>()) {
+  followed_parameters_.frustum.depth_reach = 0.0;
   auto require = [](bool valid, const char* what) {
     if (!valid) throw Error(std::string("follow parameters: ") + what);
   };
@@ -133,6 +137,8 @@ const FollowStep& ObjectFollower::next(const OrganizedFrameSegmenter::FrameView&
         seeds_[i] = evidence_->inner.near(frame.point(i));
       }
     }
+    if (segmenter_.getParameters().frustum.depth_reach != 0.0)
+      segmenter_.setParameters(followed_parameters_);
     step.cut = segmenter_.segment(frame, step.box, gate_, seeds_);
     std::size_t object = 0, kept = 0;
     for (std::size_t i = 0; i < n; ++i) {

@@ -68,7 +68,10 @@ struct FollowStep {
 ///   after a partial view the last whole view's pixels too, since a cut in a box the visible
 ///   part fills keeps only that part;
 /// - points far from it in 3D (gate_margin) are left out of the cut, so a nearer object that
-///   passes in front, or the floor it stands on beyond its reach, cannot take its place;
+///   passes in front, or the floor it stands on beyond its reach, cannot take its place; this
+///   bound replaces the frustum's depth reach (Parameters::Frustum::depth_reach, which only the
+///   first frame's cut, the user's box, keeps): a box made from a partly hidden view frames a
+///   part of the object, and a reach measured from it would cut the rest;
 /// - a cut whose points are mostly far from the object's last points (min_kept, reach), or, with
 ///   refuse_fallback (off by default, with whole_view), one the solver answered with its
 ///   fallback, is not the object: the object is
@@ -102,6 +105,7 @@ class ObjectFollower {
 
   struct Evidence;
   FollowParameters follow_;
+  Parameters followed_parameters_;  // the later frames': no depth reach
   OrganizedFrameSegmenter segmenter_;
   PixelRect rect_;
   PixelRect whole_rect_{0, 0, -1, -1};  // the pixels of the last whole view; empty: none yet
