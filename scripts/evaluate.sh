@@ -28,8 +28,7 @@ ln -sf "$root/$D"/osd/test*.pcd data/osd_test/
 # depth reach, the occlusion join, the filter's place in the refinement, the stopping rule and
 # the guard.
 rules=(--variant "depth_reach_1: --depth-reach 1"
-  --variant "depth_reach_1.5: --depth-reach 1.5"
-  --variant "depth_reach_3: --depth-reach 3"
+  --variant "depth_reach_2: --depth-reach 2"
   --variant "occlusion_m4c16: --occlusion-margin 4 --occlusion-continuity 16"
   --variant "occlusion_m16c64: --occlusion-margin 16 --occlusion-continuity 64"
   --variant "filter_after_refinement: --filter-after-refinement true"
@@ -43,7 +42,6 @@ rules=(--variant "depth_reach_1: --depth-reach 1"
 ours=grabcut3d,grabcut3d_paper,grabcut3d_one_iteration,grabcut3d_without_visibility,grabcut3d_without_hole_bridge
 ours=$ours,grabcut3d_without_normal_filter,grabcut3d_without_box_edge,grabcut3d_without_filtered_sigma_u
 ours=$ours,grabcut3d_without_occlusion_join,grabcut3d_without_guard,grabcut3d_without_visible_span
-ours=$ours,grabcut3d_without_depth_reach
 
 osd_stream() {
   # 1. the comparison: every method on the protocol's box (and ours, LCCP on the tight box;

@@ -87,8 +87,7 @@ std::vector<NamedMethod> protocolMethods(const std::string& suite, const Learned
          [](Parameters& p) { p.component_filter.occlusion_margin_links = 0.0; }},
         {"grabcut3d_without_guard",
          [](Parameters& p) { p.guard.collapse_ratio = p.guard.fallback_span = 0.0; }},
-        {"grabcut3d_without_visible_span", [](Parameters& p) { p.guard.visible_span = false; }},
-        {"grabcut3d_without_depth_reach", [](Parameters& p) { p.frustum.depth_reach = 0.0; }}};
+        {"grabcut3d_without_visible_span", [](Parameters& p) { p.guard.visible_span = false; }}};
     for (const auto& [name, switch_off] : switched_off) {
       Parameters parameters;
       switch_off(parameters);
@@ -307,7 +306,7 @@ int main(int argc, char** argv) try {
       "grabcut3d_without_hole_bridge, grabcut3d_without_normal_filter, "
       "grabcut3d_without_box_edge, grabcut3d_without_filtered_sigma_u, "
       "grabcut3d_without_occlusion_join, grabcut3d_without_guard, "
-      "grabcut3d_without_visible_span, grabcut3d_without_depth_reach; grabcut3d_paper is ours on "
+      "grabcut3d_without_visible_span; grabcut3d_paper is ours on "
       "the whole frustum without the component filter and the guard)")(
       "label-digest", po::value(&label_digest),
       "write a line per prediction of ours and box_only (case, method, prompt, size, count, "

@@ -140,15 +140,15 @@ TEST(ObjectFollower, AnObjectComingBackPartlyFromBehindANearerOneIsFoundWhole) {
   EXPECT_GT(whole_sum, part_sum + 2.0);  // nine frames: more than 0.2 a frame better
 }
 
-// The frustum's depth reach (on by default) bounds the first frame's cut, the user's box; the
-// later boxes come from the object's last pixels, which after the partial views of frames 52-62
+// The frustum's depth reach, when the user sets one, bounds the first frame's cut, the user's box;
+// the later boxes come from the object's last pixels, which after the partial views of frames 52-62
 // frame a part of it (seed 6: the lid), and a reach measured from that part cut the body off
 // when it came back (frames 63-68: 0.00-0.68 with the reach kept, docs/evaluation.md). The gate
 // around the object's last extent bounds those cuts instead.
 TEST(ObjectFollower, LaterFramesAreBoundByTheObjectNotByTheDepthReach) {
   const Recording recording(6);
   Parameters parameters;
-  ASSERT_GT(parameters.frustum.depth_reach, 0.0);  // the first cut keeps the default reach
+  parameters.frustum.depth_reach = 2.0;  // the user's: the first cut keeps it
   const Recording::View first = recording.frame(0);
   ObjectFollower follower(userRect(first), parameters);
   for (int k = 0; k <= 68; ++k) {

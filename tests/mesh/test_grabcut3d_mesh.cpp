@@ -73,7 +73,7 @@ TEST(GrabCut3DMesh, ADepthReachKeepsEveryObjectOfTheGeneratedScene) {
   const SyntheticScene scene = generateSyntheticScene(spec);
   GrabCut3DMesh grabcut;
   grabcut.setInputMesh(std::make_shared<pcl::PolygonMesh>(polygonMeshFromArrays(scene.mesh)));
-  Parameters whole, reach;  // the whole frustum, and the reach (the default)
+  Parameters whole, reach;  // the whole frustum (the default), and a reach
   whole.frustum.depth_reach = 0.0;
   reach.frustum.depth_reach = 2.0;
   int reached = 0;  // objects whose F the reach cut

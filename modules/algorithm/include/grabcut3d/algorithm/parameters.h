@@ -64,8 +64,9 @@ struct Parameters {
   struct Frustum {
     /// F keeps the frustum's nodes at most this times the box's size behind the median depth
     /// of the surface a box's camera sees (withinDepthReach); 0: the whole frustum, as in the
-    /// paper. 2: chosen by cross-validation (docs/parameters.md).
-    double depth_reach = 2.0;
+    /// paper. Off by default: it cuts an object deeper than the box is wide, such as one seen
+    /// end on behind a nearer one (docs/parameters.md).
+    double depth_reach = 0.0;
   };
 
   /// The box as a constraint on the refinement (refinement_guard.h).
