@@ -10,9 +10,9 @@
 
 namespace grabcut3d {
 
-/// Below this many filtered nodes, one thread: two are 1.09x faster at 4k nodes, 1.4x at 8k and
-/// 1.9-2.3x from 50k (docs/benchmarks.md, "The second core").
-constexpr std::size_t kParallelNormalFilterNodes = 4000;
+/// Below this many filtered nodes, one thread: two are 0.9x as fast at 4k nodes, 1.05-1.1x at
+/// 6k, 1.3x at 10k and 1.7-1.9x from 50k (docs/benchmarks.md, "The second core").
+constexpr std::size_t kParallelNormalFilterNodes = 6000;
 
 /// The graph's node normals with the sensor noise filtered out and the creases kept:
 /// `iterations` passes of bilateral normal filtering (Zheng et al., "Bilateral normal filtering
