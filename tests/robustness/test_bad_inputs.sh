@@ -360,7 +360,7 @@ head -c "$(($(stat -c %s oni_scene/frames/capture.oni) / 2))" oni_scene/frames/c
 check_capture capture_oni_truncated "truncated.oni: OpenNI2 cannot open it" --input truncated.oni \
   --rect 0,0,3,2
 # No depth camera is attached where the tests run.
-check_capture capture_no_device "openni2:: no OpenNI2 device is attached" --input openni2: \
+check_capture capture_no_device "openni2: no OpenNI2 device is attached" --input openni2: \
   --rect 0,0,3,2
 echo 'ONI?' > capture.avi
 check_capture capture_unknown_format "capture.avi: unknown capture format '.avi'" \

@@ -235,7 +235,9 @@ namespace {
 using Cloud = pcl::PointCloud<pcl::PointXYZRGBA>;
 
 Error noDevice(const std::string& name) {
-  return Error(name + ": no OpenNI2 device is attached (connect a Kinect-class sensor, or give " +
+  // "openni2:" names itself with its colon; a device URI gets one.
+  const std::string named = !name.empty() && name.back() == ':' ? name : name + ":";
+  return Error(named + " no OpenNI2 device is attached (connect a Kinect-class sensor, or give " +
                "an .oni recording)");
 }
 
