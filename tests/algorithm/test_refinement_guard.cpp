@@ -4,9 +4,11 @@
 #include <gtest/gtest.h>
 
 #include "flat_scene.h"
+#include "grabcut3d/algorithm/error.h"
 #include "grabcut3d/algorithm/mesh_graph.h"
 #include "grabcut3d/algorithm/refinement_guard.h"
 #include "grabcut3d/algorithm/segmentation.h"
+#include "grabcut3d/algorithm/visibility.h"
 #include "test_cameras.h"
 #include "test_meshes.h"
 
@@ -79,16 +81,20 @@ TEST(RefinementGuard, TheVisibleSpanCountsOnlyWhatTheBoxCameraSees) {
   for (std::size_t i = 0; i < points.size(); ++i) (i < 400 ? near : far)[i] = 1;
   Parameters::Guard parameters{0.5, 0.2};
   parameters.visible_span = false;
-  const RefinementGuard whole(points, all, boxes, parameters, 0.05);
+  const std::vector<NodeMask> in_view = visibleInEachBox(points, all, boxes, 0.05);
+  const RefinementGuard whole(points, all, boxes, parameters, in_view);
   EXPECT_NEAR(whole.span(far), 10.0 / 39.0, 1e-9);  // the hidden plate's extent, in pixels
   parameters.visible_span = true;
-  const RefinementGuard seen(points, all, boxes, parameters, 0.05);
+  const RefinementGuard seen(points, all, boxes, parameters, in_view);
   EXPECT_EQ(seen.span(far), 0.0);  // nothing of it is seen: the box is left uncovered
   EXPECT_TRUE(seen.leavesBoxUncovered(seen.span(far)));
   EXPECT_DOUBLE_EQ(seen.span(near), 1.0);
   EXPECT_DOUBLE_EQ(seen.span(all), 1.0);
-  // Without a thickness every node of F counts, as without the rule.
-  EXPECT_DOUBLE_EQ(RefinementGuard(points, all, boxes, parameters, 0.0).span(far), whole.span(far));
+  // Without masks every node of F counts, as without the rule.
+  EXPECT_DOUBLE_EQ(RefinementGuard(points, all, boxes, parameters).span(far), whole.span(far));
+  // One mask per box, or none.
+  const std::vector<NodeMask> two_masks = {in_view[0], in_view[0]};
+  EXPECT_THROW(RefinementGuard(points, all, boxes, parameters, two_masks), Error);
 }
 
 TEST(RefinementGuard, AnIterationThatCollapsesTheObjectIsNotTaken) {

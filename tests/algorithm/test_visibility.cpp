@@ -68,6 +68,17 @@ TEST(Visibility, AnyBoxThatSeesAPointMakesItVisible) {
   int count = 0;
   for (std::uint8_t v : visible) count += v;
   EXPECT_GT(count, 780);  // near plate from the front, far plate from behind
+  // Box by box: the front sees the near plate, the back the far one; the union is the above.
+  const std::vector<std::vector<std::uint8_t>> each =
+      visibleInEachBox(points, all, {boxOver(0, 0, 99, 99), from_behind}, 0.05);
+  ASSERT_EQ(each.size(), 2u);
+  int front_near = 0, back_far = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    (i < 400 ? front_near : back_far) += i < 400 ? each[0][i] : each[1][i];
+    EXPECT_EQ(visible[i], each[0][i] | each[1][i]) << i;
+  }
+  EXPECT_EQ(front_near, 400);
+  EXPECT_GT(back_far, 380);
   EXPECT_THROW(visibleInBoxes(points, std::vector<std::uint8_t>(3, 1), {}, 0.05), Error);
   EXPECT_THROW(visibleInBoxes(points, all, {}, -1.0), Error);
 }

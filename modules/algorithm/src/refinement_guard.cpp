@@ -4,7 +4,7 @@
 #include <sstream>
 
 #include "grabcut3d/algorithm/box_edge_prior.h"
-#include "grabcut3d/algorithm/visibility.h"
+#include "grabcut3d/algorithm/error.h"
 
 namespace grabcut3d {
 
@@ -20,19 +20,24 @@ std::string spanText(double span) {
 
 }  // namespace
 
+const std::vector<NodeMask> RefinementGuard::kAllSeen;
+
 RefinementGuard::RefinementGuard(const std::vector<Eigen::Vector3d>& points,
                                  const NodeMask& box_foreground,
                                  const std::vector<BoxPrompt>& boxes,
-                                 const Parameters::Guard& parameters, double visibility_thickness)
-    : points_(points), boxes_(boxes), parameters_(parameters) {
+                                 const Parameters::Guard& parameters,
+                                 const std::vector<NodeMask>& seen_in_each_box)
+    : points_(points),
+      boxes_(boxes),
+      seen_(parameters.visible_span ? seen_in_each_box : kAllSeen),
+      parameters_(parameters) {
+  if (!seen_.empty() && seen_.size() != boxes_.size())
+    throw Error("refinement guard: " + std::to_string(seen_.size()) + " visibility masks for " +
+                std::to_string(boxes_.size()) + " boxes");
   if (!enabled()) return;
-  const bool visible_only = parameters_.visible_span && visibility_thickness > 0.0;
-  for (const BoxPrompt& box : boxes_) {
-    if (visible_only)
-      seen_.push_back(visibleInBoxes(points_, box_foreground, {box}, visibility_thickness));
+  for (std::size_t b = 0; b < boxes_.size(); ++b)
     region_extent_.push_back(
-        boxExtent(points_, seen_.empty() ? box_foreground : seen_.back(), box));
-  }
+        boxExtent(points_, seen_.empty() ? box_foreground : seen_[b], boxes_[b]));
 }
 
 double RefinementGuard::span(const NodeMask& labels) const {

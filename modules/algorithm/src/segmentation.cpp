@@ -103,12 +103,18 @@ SegmentationResult GrabCutSolver::segment(const Prompt& prompt) const {
   network.setCancelToken(cancel_);
   const BoxEdgePrior box_edge_prior(graph, result.weights, clicks.withObjectDiscs(box_foreground),
                                     prompt.boxes, p.box_edge, clicks.objectNodes());
+  // What each box's camera sees of F, for the hidden parts' weight and the guard's spans alike.
+  const bool weigh_hidden =
+      p.component_filter.enabled && p.component_filter.hidden_part_weight < 1.0;
+  const bool guard_sees = p.guard.visible_span && link_length > 0.0;
+  const std::vector<NodeMask> seen_in_each_box =
+      weigh_hidden || guard_sees
+          ? visibleInEachBox(graph.positions, box_foreground, prompt.boxes, 4.0 * link_length)
+          : std::vector<NodeMask>();
   const ComponentFilter component_filter(
       graph, p.component_filter, link_length,
-      p.component_filter.enabled
-          ? visibilityFactors(graph.positions, box_foreground, prompt.boxes, 4.0 * link_length,
-                              p.component_filter.hidden_part_weight)
-          : std::vector<double>(),
+      weigh_hidden ? visibilityFactors(seen_in_each_box, p.component_filter.hidden_part_weight)
+                   : std::vector<double>(),
       clicks.objectNodes(),
       p.component_filter.enabled && p.component_filter.occlusion_margin_links > 0.0 &&
               link_length > 0.0
@@ -123,7 +129,9 @@ SegmentationResult GrabCutSolver::segment(const Prompt& prompt) const {
 
   // The refinement: data term -> capacities -> solve -> prior -> filter -> constraints, until
   // the labels stop changing, the cap, or an iteration that collapses the object.
-  RefinementGuard guard(graph.positions, box_foreground, prompt.boxes, p.guard, 4.0 * link_length);
+  const std::vector<NodeMask> all_seen;
+  RefinementGuard guard(graph.positions, box_foreground, prompt.boxes, p.guard,
+                        guard_sees ? seen_in_each_box : all_seen);
   DataTerm data;
   ColourTerm colour;
   NodeMask labels;  // after the loop: the F of the last data term

@@ -76,19 +76,31 @@ double median(std::vector<double> values) {
 
 }  // namespace
 
-std::vector<std::uint8_t> visibleInBoxes(const std::vector<Eigen::Vector3d>& points,
-                                         const std::vector<std::uint8_t>& candidates,
-                                         const std::vector<BoxPrompt>& boxes, double thickness,
-                                         double points_per_cell) {
+std::vector<std::vector<std::uint8_t>> visibleInEachBox(const std::vector<Eigen::Vector3d>& points,
+                                                        const std::vector<std::uint8_t>& candidates,
+                                                        const std::vector<BoxPrompt>& boxes,
+                                                        double thickness, double points_per_cell) {
   checkCandidates(points, candidates, points_per_cell);
   if (!(thickness >= 0.0)) throw Error("visibility: thickness must be >= 0");
-  std::vector<std::uint8_t> visible(points.size(), 0);
+  std::vector<std::vector<std::uint8_t>> seen;
   for (const BoxPrompt& box : boxes) {
     const DepthBuffer buffer = depthBuffer(points, candidates, box, points_per_cell);
+    std::vector<std::uint8_t>& visible = seen.emplace_back(points.size(), 0);
     for (std::size_t i = 0; i < points.size(); ++i)
       if (std::isfinite(buffer.depth[i]) && buffer.depth[i] <= buffer.nearest[i] + thickness)
         visible[i] = 1;
   }
+  return seen;
+}
+
+std::vector<std::uint8_t> visibleInBoxes(const std::vector<Eigen::Vector3d>& points,
+                                         const std::vector<std::uint8_t>& candidates,
+                                         const std::vector<BoxPrompt>& boxes, double thickness,
+                                         double points_per_cell) {
+  std::vector<std::uint8_t> visible(points.size(), 0);
+  for (const std::vector<std::uint8_t>& in_box :
+       visibleInEachBox(points, candidates, boxes, thickness, points_per_cell))
+    for (std::size_t i = 0; i < points.size(); ++i) visible[i] |= in_box[i];
   return visible;
 }
 
@@ -121,16 +133,23 @@ std::vector<std::uint8_t> withinDepthReach(const std::vector<Eigen::Vector3d>& p
   return kept;
 }
 
+std::vector<double> visibilityFactors(
+    const std::vector<std::vector<std::uint8_t>>& seen_in_each_box, double hidden_weight) {
+  std::vector<double> factors;
+  if (!(hidden_weight < 1.0) || seen_in_each_box.empty()) return factors;
+  factors.assign(seen_in_each_box.front().size(), hidden_weight);
+  for (const std::vector<std::uint8_t>& seen : seen_in_each_box)
+    for (std::size_t i = 0; i < seen.size(); ++i)
+      if (seen[i]) factors[i] = 1.0;
+  return factors;
+}
+
 std::vector<double> visibilityFactors(const std::vector<Eigen::Vector3d>& points,
                                       const std::vector<std::uint8_t>& foreground,
                                       const std::vector<BoxPrompt>& boxes, double thickness,
                                       double hidden_weight) {
-  std::vector<double> factors;
-  if (!(hidden_weight < 1.0) || boxes.empty()) return factors;
-  const std::vector<std::uint8_t> visible = visibleInBoxes(points, foreground, boxes, thickness);
-  factors.resize(visible.size());
-  for (std::size_t i = 0; i < visible.size(); ++i) factors[i] = visible[i] ? 1.0 : hidden_weight;
-  return factors;
+  if (!(hidden_weight < 1.0) || boxes.empty()) return {};
+  return visibilityFactors(visibleInEachBox(points, foreground, boxes, thickness), hidden_weight);
 }
 
 }  // namespace grabcut3d

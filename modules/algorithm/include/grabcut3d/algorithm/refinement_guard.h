@@ -30,13 +30,13 @@ namespace grabcut3d {
 /// span is measured.
 class RefinementGuard {
  public:
-  /// `points`: node positions; `box_foreground`: F, one flag per node (as the labels). Both are
-  /// referenced, not copied: they outlive the guard. With Parameters::Guard::visible_span, a
-  /// box's spans count only the nodes of F its camera sees (visibleInBoxes with
-  /// `visibility_thickness`; a thickness of 0 counts all of F).
+  /// `points`: node positions; `box_foreground`: F, one flag per node (as the labels). With
+  /// Parameters::Guard::visible_span, a box's spans count only the nodes of F its camera sees:
+  /// `seen_in_each_box`, visibleInEachBox of F, one mask per box (empty: all of F counts). All
+  /// three are referenced, not copied: they outlive the guard.
   RefinementGuard(const std::vector<Eigen::Vector3d>& points, const NodeMask& box_foreground,
                   const std::vector<BoxPrompt>& boxes, const Parameters::Guard& parameters,
-                  double visibility_thickness = 0.0);
+                  const std::vector<NodeMask>& seen_in_each_box = kAllSeen);
 
   /// The labels' span of the box region, in [0, 1].
   double span(const NodeMask& labels) const;
@@ -69,7 +69,8 @@ class RefinementGuard {
   const std::vector<Eigen::Vector3d>& points_;
   const std::vector<BoxPrompt>& boxes_;
   std::vector<Eigen::Vector2d> region_extent_;  ///< per box, F's boxExtent
-  std::vector<NodeMask> seen_;  ///< per box with visible_span: the nodes of F its camera sees
+  static const std::vector<NodeMask> kAllSeen;
+  const std::vector<NodeMask>& seen_;  ///< per box with visible_span: the nodes of F it sees
   Parameters::Guard parameters_;
   double taken_span_ = 1.0;  ///< the span of the labels taken last
   NodeMask widest_;          ///< the labels taken that span the box best

@@ -26,6 +26,13 @@ std::vector<std::uint8_t> visibleInBoxes(const std::vector<Eigen::Vector3d>& poi
                                          const std::vector<BoxPrompt>& boxes, double thickness,
                                          double points_per_cell = 4.0);
 
+/// visibleInBoxes box by box: one flag per point for each box (its union is visibleInBoxes).
+std::vector<std::vector<std::uint8_t>> visibleInEachBox(const std::vector<Eigen::Vector3d>& points,
+                                                        const std::vector<std::uint8_t>& candidates,
+                                                        const std::vector<BoxPrompt>& boxes,
+                                                        double thickness,
+                                                        double points_per_cell = 4.0);
+
 /// The size a box frames at `depth` (camera z, scene units): its rectangle's larger side.
 double boxSizeAtDepth(const BoxPrompt& box, double depth);
 
@@ -50,5 +57,8 @@ std::vector<double> visibilityFactors(const std::vector<Eigen::Vector3d>& points
                                       const std::vector<std::uint8_t>& foreground,
                                       const std::vector<BoxPrompt>& boxes, double thickness,
                                       double hidden_weight);
+/// The same from visibleInEachBox's flags of `foreground` (one mask per box; none: empty).
+std::vector<double> visibilityFactors(
+    const std::vector<std::vector<std::uint8_t>>& seen_in_each_box, double hidden_weight);
 
 }  // namespace grabcut3d
