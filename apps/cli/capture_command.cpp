@@ -155,10 +155,7 @@ int runCapture(const std::vector<std::string>& arguments) {
   PixelRect rect = apps::parseRect(rect_text);
 
   // Everything about the first frame is read and checked before anything is written.
-  nlohmann::json report = {{"input", input},
-                           {"rect", {rect.u_min, rect.v_min, rect.u_max, rect.v_max}},
-                           {"follow", all},
-                           {"frames", nlohmann::json::array()}};
+  nlohmann::json report = apps::captureReport(input, rect, all);
   std::cout << std::fixed << std::setprecision(3);
   std::size_t processed = 0;
   // One follower for the whole capture: the object as last seen is the next frame's evidence,

@@ -170,4 +170,11 @@ nlohmann::json frameReport(std::size_t index, const std::string& name, const Cap
       {"timings", timings}};
 }
 
+nlohmann::json captureReport(const std::string& input, const PixelRect& rect, bool follow) {
+  return {{"input", input},
+          {"rect", {rect.u_min, rect.v_min, rect.u_max, rect.v_max}},
+          {"follow", follow},
+          {"frames", nlohmann::json::array()}};
+}
+
 }  // namespace grabcut3d::apps

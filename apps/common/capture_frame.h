@@ -68,4 +68,8 @@ nlohmann::json frameReport(std::size_t index, const std::string& name, const Cap
                            const FollowStep& step, double seconds, double read_seconds,
                            double write_seconds);
 
+/// capture's report.json with no frame yet: the input, the user's box, whether the object is
+/// followed, and an empty "frames" array for frameReport's entries.
+nlohmann::json captureReport(const std::string& input, const PixelRect& rect, bool follow);
+
 }  // namespace grabcut3d::apps

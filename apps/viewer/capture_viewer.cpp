@@ -305,14 +305,9 @@ class CaptureViewer {
       apps::writeFrameOutputs(out_, frame.index, *frame.frame, *frame.step);
       const double write_seconds = watch.lap();
       const std::string name = input_ + " frame " + std::to_string(frame.index);
-      const PixelRect& rect = frame.step->box.rect;
-      const nlohmann::json report = {
-          {"input", input_},
-          {"rect", {rect.u_min, rect.v_min, rect.u_max, rect.v_max}},
-          {"follow", true},
-          {"frames",
-           {apps::frameReport(frame.index, name, *frame.frame, *frame.step, frame.seconds, 0.0,
-                              write_seconds)}}};
+      nlohmann::json report = apps::captureReport(input_, frame.step->box.rect, true);
+      report["frames"].push_back(apps::frameReport(frame.index, name, *frame.frame, *frame.step,
+                                                   frame.seconds, 0.0, write_seconds));
       const std::string stem = out_ + "/frame_" + std::to_string(frame.index);
       writeTextFileAtomically(stem + ".report.json", report.dump(2) + "\n");
       message_ = "saved frame_" + std::to_string(frame.index) +
