@@ -32,6 +32,9 @@ const std::vector<ParameterOption> kOptions = {
     {"depth-reach", GRABCUT3D_FIELD(frustum.depth_reach),
      "the box's frustum keeps what lies at most this times the box's size behind the median "
      "depth of the surface its camera sees (0: the whole frustum)"},
+    {"hidden-reach", GRABCUT3D_FIELD(frustum.hidden_reach),
+     "the box's frustum drops what its camera cannot see that lies more than this times the "
+     "box's size behind the median depth of the surface it sees (0: off)"},
     {"normal-filter", GRABCUT3D_FIELD(normal_filter.iterations),
      "passes of the bilateral normal filter (0: off, the raw normals)"},
     {"normal-filter-sigma", GRABCUT3D_FIELD(normal_filter.sigma),

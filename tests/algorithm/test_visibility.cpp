@@ -117,6 +117,37 @@ TEST(Visibility, TheDepthReachDropsWhatLiesFarBehindTheSurfaceSeen) {
   EXPECT_THROW(withinDepthReach(points, std::vector<std::uint8_t>(3, 1), box, 1.0), Error);
 }
 
+// The hidden reach: beyond the reach only what the camera cannot see leaves. A plate hidden far
+// behind the plate seen goes; a wall as far behind, seen beside the plate, stays.
+TEST(Visibility, TheHiddenReachDropsOnlyWhatTheCameraCannotSee) {
+  std::vector<Eigen::Vector3d> points;
+  addPlate(points, 1.0, 0.0, 20, 0.02);   // 0..399: the plate seen, 0.4 wide
+  addPlate(points, 2.0, 0.0, 10, 0.04);   // 400..499: hidden behind it, 1.0 behind
+  addPlate(points, 2.0, 0.7, 5, 0.04);    // 500..524: as far, seen beside the plate
+  addPlate(points, 1.3, -0.45, 5, 0.04);  // 525..549: beside it, within the reach
+  const std::vector<std::uint8_t> all(points.size(), 1);
+  const std::vector<BoxPrompt> box = {boxOver(0, 0, 99, 99)};  // 1.0 wide at z 1
+  auto count = [&](const std::vector<std::uint8_t>& kept, std::size_t begin, std::size_t end) {
+    int n = 0;
+    for (std::size_t i = begin; i < end; ++i) n += kept[i];
+    return n;
+  };
+  const std::vector<std::uint8_t> hidden = withinHiddenReach(points, all, box, 0.5, 0.05);
+  EXPECT_EQ(count(hidden, 0, 400), 400);
+  EXPECT_LE(count(hidden, 400, 500), 10);  // at most the plate edges' cells
+  EXPECT_EQ(count(hidden, 500, 525), 25);  // seen: a plain reach drops it
+  EXPECT_EQ(count(hidden, 525, 550), 25);
+  const std::vector<std::uint8_t> plain = withinDepthReach(points, all, box, 0.5);
+  EXPECT_EQ(count(plain, 500, 525), 0);
+  // Within the reach even what is hidden stays; non-candidates stay out.
+  EXPECT_EQ(count(withinHiddenReach(points, all, box, 1.5, 0.05), 0, 550), 550);
+  std::vector<std::uint8_t> some = all;
+  some[0] = 0;
+  EXPECT_FALSE(withinHiddenReach(points, some, box, 0.5, 0.05)[0]);
+  EXPECT_THROW(withinHiddenReach(points, all, box, 0.0, 0.05), Error);
+  EXPECT_THROW(withinHiddenReach(points, all, box, 0.5, -1.0), Error);
+}
+
 // The component filter's factors: 1 where a box sees the point, the hidden weight behind the
 // nearer plate; none at all at weight 1 or without boxes.
 TEST(Visibility, FactorsWeighTheHiddenPointsOnly) {

@@ -160,6 +160,26 @@ TEST(ObjectFollower, LaterFramesAreBoundByTheObjectNotByTheDepthReach) {
   }
 }
 
+// A depth frame seen from its own sensor hides nothing, so the hidden reach leaves its box's F
+// and cut as they are. Seed 12's first frame (object 1 seen end on behind a nearer sphere) has
+// long silhouettes: a depth buffer that took a cell's nearest depth alone for "hidden" dropped
+// the far side of each (97 faces of F here; with the follow script's box the faces dropped, hard
+// background amid the object, left 63 of its 5,601 pixels, and the follower lost it).
+TEST(ObjectFollower, TheHiddenReachHidesNothingOfADepthFrame) {
+  const Recording recording(12);
+  const Recording::View first = recording.frame(0);
+  OrganizedFrameSegmenter segmenter;
+  const OrganizedFrameResult whole = segmenter.segment(first.cloud, userRect(first), first.camera);
+  ASSERT_GT(iou(whole.mask, first.truth), 0.9);
+  Parameters hidden;
+  hidden.frustum.hidden_reach = 1.0;
+  segmenter.setParameters(hidden);
+  const OrganizedFrameResult& reached =
+      segmenter.segment(first.cloud, userRect(first), first.camera);
+  EXPECT_EQ(reached.segmentation.initial_foreground, whole.segmentation.initial_foreground);
+  EXPECT_EQ(reached.mask, whole.mask);
+}
+
 TEST(ObjectFollower, TheFirstFrameIsTheSegmentersCutAndTheSameFramesGiveTheSameMasks) {
   const Recording recording;
   const std::vector<Recording::View> views = {recording.frame(0), recording.frame(1),

@@ -27,6 +27,7 @@ const std::vector<ParameterField>& parameterFields() {
       GRABCUT3D_FIELD(energy.filtered_sigma_u_factor),
       GRABCUT3D_FIELD(energy.hard_background_cost),
       GRABCUT3D_FIELD(frustum.depth_reach),
+      GRABCUT3D_FIELD(frustum.hidden_reach),
       GRABCUT3D_FIELD(normal_filter.iterations),
       GRABCUT3D_FIELD(normal_filter.sigma),
       GRABCUT3D_FIELD(box_edge.max_distance),

@@ -33,6 +33,8 @@ void validateParameters(const Parameters& p) {
   require(std::isfinite(p.frustum.depth_reach) && p.frustum.depth_reach >= 0.0,
           "frustum.depth_reach", p.frustum.depth_reach,
           "a finite value >= 0 (0: the whole frustum)");
+  require(std::isfinite(p.frustum.hidden_reach) && p.frustum.hidden_reach >= 0.0,
+          "frustum.hidden_reach", p.frustum.hidden_reach, "a finite value >= 0 (0: off)");
   require(std::isfinite(p.component_filter.hole_bridge_links) &&
               p.component_filter.hole_bridge_links >= 0.0,
           "component_filter.hole_bridge_links", p.component_filter.hole_bridge_links,

@@ -63,12 +63,19 @@ BoxForeground boxForeground(const SurfaceGraph& graph, const Prompt& prompt,
                   " entries for " + std::to_string(graph.numNodes()) + " nodes");
     }
   }
-  if (frustum.depth_reach > 0.0 && !prompt.boxes.empty()) {
+  region.foreground = region.frustum;
+  if (prompt.boxes.empty()) return region;
+  if (frustum.depth_reach > 0.0) {
     auto timing = timer.stage("frustum");
     region.foreground =
-        withinDepthReach(graph.positions, region.frustum, prompt.boxes, frustum.depth_reach);
-  } else {
-    region.foreground = region.frustum;
+        withinDepthReach(graph.positions, region.foreground, prompt.boxes, frustum.depth_reach);
+  }
+  if (frustum.hidden_reach > 0.0) {
+    auto timing = timer.stage("frustum");
+    // Hidden as the guard and the component filter count it: 4 links behind the seen surface.
+    const double thickness = 4.0 * medianLinkLength(graph, region.foreground);
+    region.foreground = withinHiddenReach(graph.positions, region.foreground, prompt.boxes,
+                                          frustum.hidden_reach, thickness);
   }
   return region;
 }

@@ -25,6 +25,29 @@ struct DepthBuffer {
   std::vector<double> depth;
   std::vector<double> nearest;  // per point: its cell's nearest depth
   std::size_t in_box = 0;
+  std::vector<double> cells;           // per cell: its nearest depth; columns x rows, row-major
+  std::int64_t columns = 0, rows = 0;  // of the cells
+  std::vector<std::int64_t> cell_of;   // per point: its cell, -1 outside the box
+
+  // Per point: the farthest of the nearest depths of the non-empty cells around its own (3 x 3),
+  // so that a point is covered all around when it lies more than that behind.
+  std::vector<double> coveredAround() const {
+    std::vector<double> around(cells.size(), std::numeric_limits<double>::infinity());
+    for (std::int64_t v = 0; v < rows; ++v)
+      for (std::int64_t u = 0; u < columns; ++u) {
+        double farthest = -std::numeric_limits<double>::infinity();
+        for (std::int64_t y = std::max<std::int64_t>(0, v - 1); y <= std::min(rows - 1, v + 1); ++y)
+          for (std::int64_t x = std::max<std::int64_t>(0, u - 1); x <= std::min(columns - 1, u + 1);
+               ++x)
+            if (std::isfinite(cells[y * columns + x]))
+              farthest = std::max(farthest, cells[y * columns + x]);
+        around[v * columns + u] = farthest;
+      }
+    std::vector<double> per_point(cell_of.size(), std::numeric_limits<double>::infinity());
+    for (std::size_t i = 0; i < cell_of.size(); ++i)
+      if (cell_of[i] >= 0) per_point[i] = around[cell_of[i]];
+    return per_point;
+  }
 };
 
 DepthBuffer depthBuffer(const std::vector<Eigen::Vector3d>& points,
@@ -52,8 +75,11 @@ DepthBuffer depthBuffer(const std::vector<Eigen::Vector3d>& points,
       1e-6, std::sqrt(width * height * points_per_cell / static_cast<double>(buffer.in_box)));
   const auto columns = static_cast<std::int64_t>(std::ceil(width / side)),
              rows = static_cast<std::int64_t>(std::ceil(height / side));
-  std::vector<double> nearest(static_cast<std::size_t>(columns * rows), kNone);
-  std::vector<std::int64_t> cell_of(n, -1);
+  std::vector<double>& nearest = buffer.cells;
+  nearest.assign(static_cast<std::size_t>(columns * rows), kNone);
+  std::vector<std::int64_t>& cell_of = buffer.cell_of;
+  cell_of.assign(n, -1);
+  buffer.columns = columns, buffer.rows = rows;
   for (std::size_t i = 0; i < n; ++i) {
     if (buffer.depth[i] == kNone) continue;
     const auto u = std::clamp<std::int64_t>(
@@ -110,6 +136,35 @@ double boxSizeAtDepth(const BoxPrompt& box, double depth) {
   return depth * std::max(width / box.camera.fx, height / box.camera.fy);
 }
 
+namespace {
+
+// The candidates a box's depth buffer places farther than `reach` box sizes behind the median
+// depth of the surface it sees and, when `hidden_thickness` is finite, also more than that
+// behind the surface of every cell around theirs: each is cleared in `kept`. Hidden needs the
+// cells around because a cell on a silhouette holds both sides of it (in a depth frame seen
+// from its own sensor, the single cell hid the far side of every edge).
+void limitDepth(const std::vector<Eigen::Vector3d>& points,
+                const std::vector<std::uint8_t>& candidates, const BoxPrompt& box, double reach,
+                double hidden_thickness, double points_per_cell, std::vector<std::uint8_t>& kept) {
+  const DepthBuffer buffer = depthBuffer(points, candidates, box, points_per_cell);
+  if (buffer.in_box == 0) return;
+  std::vector<double> seen;  // the depths of the surface the box's camera sees
+  seen.reserve(buffer.in_box);
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (std::isfinite(buffer.depth[i]) && buffer.depth[i] == buffer.nearest[i])
+      seen.push_back(buffer.depth[i]);
+  const double seen_depth = median(std::move(seen));
+  const double far = seen_depth + reach * boxSizeAtDepth(box, seen_depth);
+  const bool hidden_only = std::isfinite(hidden_thickness);
+  const std::vector<double> covered = hidden_only ? buffer.coveredAround() : buffer.nearest;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (kept[i] && std::isfinite(buffer.depth[i]) && buffer.depth[i] > far &&
+        (!hidden_only || buffer.depth[i] > covered[i] + hidden_thickness))
+      kept[i] = 0;
+}
+
+}  // namespace
+
 std::vector<std::uint8_t> withinDepthReach(const std::vector<Eigen::Vector3d>& points,
                                            const std::vector<std::uint8_t>& candidates,
                                            const std::vector<BoxPrompt>& boxes, double reach,
@@ -117,19 +172,22 @@ std::vector<std::uint8_t> withinDepthReach(const std::vector<Eigen::Vector3d>& p
   checkCandidates(points, candidates, points_per_cell);
   if (!(reach > 0.0)) throw Error("visibility: the depth reach must be > 0");
   std::vector<std::uint8_t> kept = candidates;
-  for (const BoxPrompt& box : boxes) {
-    const DepthBuffer buffer = depthBuffer(points, candidates, box, points_per_cell);
-    if (buffer.in_box == 0) continue;
-    std::vector<double> seen;  // the depths of the surface the box's camera sees
-    seen.reserve(buffer.in_box);
-    for (std::size_t i = 0; i < points.size(); ++i)
-      if (std::isfinite(buffer.depth[i]) && buffer.depth[i] == buffer.nearest[i])
-        seen.push_back(buffer.depth[i]);
-    const double seen_depth = median(std::move(seen));
-    const double far = seen_depth + reach * boxSizeAtDepth(box, seen_depth);
-    for (std::size_t i = 0; i < points.size(); ++i)
-      if (kept[i] && std::isfinite(buffer.depth[i]) && buffer.depth[i] > far) kept[i] = 0;
-  }
+  for (const BoxPrompt& box : boxes)
+    limitDepth(points, candidates, box, reach, -std::numeric_limits<double>::infinity(),
+               points_per_cell, kept);
+  return kept;
+}
+
+std::vector<std::uint8_t> withinHiddenReach(const std::vector<Eigen::Vector3d>& points,
+                                            const std::vector<std::uint8_t>& candidates,
+                                            const std::vector<BoxPrompt>& boxes, double reach,
+                                            double thickness, double points_per_cell) {
+  checkCandidates(points, candidates, points_per_cell);
+  if (!(reach > 0.0)) throw Error("visibility: the hidden reach must be > 0");
+  if (!(thickness >= 0.0)) throw Error("visibility: thickness must be >= 0");
+  std::vector<std::uint8_t> kept = candidates;
+  for (const BoxPrompt& box : boxes)
+    limitDepth(points, candidates, box, reach, thickness, points_per_cell, kept);
   return kept;
 }
 

@@ -63,6 +63,7 @@ ObjectFollower::ObjectFollower(const PixelRect& first_rect, const Parameters& pa
       rect_(first_rect),
       evidence_(std::make_unique<Evidence>()) {
   followed_parameters_.frustum.depth_reach = 0.0;
+  followed_parameters_.frustum.hidden_reach = 0.0;
   auto require = [](bool valid, const char* what) {
     if (!valid) throw Error(std::string("follow parameters: ") + what);
   };
@@ -137,7 +138,8 @@ const FollowStep& ObjectFollower::next(const OrganizedFrameSegmenter::FrameView&
         seeds_[i] = evidence_->inner.near(frame.point(i));
       }
     }
-    if (segmenter_.getParameters().frustum.depth_reach != 0.0)
+    const Parameters::Frustum& frustum = segmenter_.getParameters().frustum;
+    if (frustum.depth_reach != 0.0 || frustum.hidden_reach != 0.0)
       segmenter_.setParameters(followed_parameters_);
     step.cut = segmenter_.segment(frame, step.box, gate_, seeds_);
     std::size_t object = 0, kept = 0;

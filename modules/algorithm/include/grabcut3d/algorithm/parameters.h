@@ -67,6 +67,12 @@ struct Parameters {
     /// paper. Off by default: it cuts an object deeper than the box is wide, such as one seen
     /// end on behind a nearer one (docs/parameters.md).
     double depth_reach = 0.0;
+    /// F drops the frustum's nodes the boxes' cameras cannot see (more than 4 median links
+    /// behind the surface around them) that lie more than this times the box's size behind
+    /// the median depth of the surface seen (withinHiddenReach): the far side of a model framed
+    /// from one side; 0: off. Off by default: 1 is ahead on PSB in four folds of five, even in
+    /// the fifth (docs/parameters.md).
+    double hidden_reach = 0.0;
   };
 
   /// The box as a constraint on the refinement (refinement_guard.h).

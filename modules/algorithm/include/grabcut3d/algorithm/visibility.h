@@ -48,6 +48,18 @@ std::vector<std::uint8_t> withinDepthReach(const std::vector<Eigen::Vector3d>& p
                                            const std::vector<BoxPrompt>& boxes, double reach,
                                            double points_per_cell = 4.0);
 
+/// The frustum limited in depth where the box's camera cannot see (Parameters::Frustum::
+/// hidden_reach): as withinDepthReach, but a candidate beyond the reach leaves only when it is
+/// also hidden: more than `thickness` (scene units) behind the nearest candidate of its cell and
+/// of each non-empty cell around it (3 x 3). The far side of a model framed from one side goes;
+/// a wall or floor the camera sees around the object stays, and so does the far side of an edge
+/// in a depth frame, which shares silhouette cells with the near side. Throws grabcut3d::Error
+/// unless reach > 0 and thickness >= 0.
+std::vector<std::uint8_t> withinHiddenReach(const std::vector<Eigen::Vector3d>& points,
+                                            const std::vector<std::uint8_t>& candidates,
+                                            const std::vector<BoxPrompt>& boxes, double reach,
+                                            double thickness, double points_per_cell = 4.0);
+
 /// The component filter's per-node weight factors (a stage of GrabCutSolver::segment): 1 where
 /// a box camera sees the node of `foreground` (visibleInBoxes, thickness `thickness`),
 /// `hidden_weight` where it is hidden behind nearer surface of the box: the user drew the box
