@@ -24,10 +24,15 @@ done
 ln -sf "$root/$D"/osd/learn*.pcd data/osd_learn/
 ln -sf "$root/$D"/osd/test*.pcd data/osd_test/
 
-# The rules beyond the paper, each against the library's defaults, as --variant settings: the
-# depth reach, the occlusion join, the filter's place in the refinement, the stopping rule and
-# the guard.
-rules=(--variant "depth_reach_1: --depth-reach 1"
+# The rules beyond the paper, each against the library's defaults, as --variant settings: gamma's
+# reference box, the hidden and the plain depth reach, the occlusion join, the filter's place in
+# the refinement, the stopping rule and the guard.
+rules=(--variant "gamma_reference_10k: --gamma-reference-faces 10000"
+  --variant "gamma_reference_40k: --gamma-reference-faces 40000"
+  --variant "gamma_reference_80k: --gamma-reference-faces 80000"
+  --variant "hidden_reach_0.5: --hidden-reach 0.5"
+  --variant "hidden_reach_2: --hidden-reach 2"
+  --variant "depth_reach_1: --depth-reach 1"
   --variant "depth_reach_2: --depth-reach 2"
   --variant "occlusion_m4c16: --occlusion-margin 4 --occlusion-continuity 16"
   --variant "occlusion_m16c64: --occlusion-margin 16 --occlusion-continuity 64"
@@ -42,6 +47,7 @@ rules=(--variant "depth_reach_1: --depth-reach 1"
 ours=grabcut3d,grabcut3d_paper,grabcut3d_one_iteration,grabcut3d_without_visibility,grabcut3d_without_hole_bridge
 ours=$ours,grabcut3d_without_normal_filter,grabcut3d_without_box_edge,grabcut3d_without_filtered_sigma_u
 ours=$ours,grabcut3d_without_occlusion_join,grabcut3d_without_guard,grabcut3d_without_visible_span
+ours=$ours,grabcut3d_without_box_scaled_gamma,grabcut3d_without_hidden_reach
 
 osd_stream() {
   # 1. the comparison: every method on the protocol's box (and ours, LCCP on the tight box;

@@ -117,6 +117,7 @@ int runSegment(const std::vector<std::string>& arguments) {
                            {"converged", result.converged},
                            {"fallback", result.fallback},
                            {"refused_iteration", result.refused_iteration},
+                           {"gamma", result.gamma},
                            {"colour_weight", parameters.colour.weight},
                            {"colour_active", result.colour_active},
                            {"energy", result.energy},

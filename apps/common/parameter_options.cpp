@@ -17,6 +17,9 @@ namespace {
 
 const std::vector<ParameterOption> kOptions = {
     {"gamma", GRABCUT3D_FIELD(energy.gamma), "smoothness weight (against the data term)"},
+    {"gamma-reference-faces", GRABCUT3D_FIELD(energy.gamma_reference_faces),
+     "gamma holds for a box of this many faces and scales with the square root of the faces "
+     "in the box over this (0: gamma for every box)"},
     {"alpha", GRABCUT3D_FIELD(energy.alpha),
      "share of the geodesic part in the link distance D (the rest: the angular part)"},
     {"mu-convex", GRABCUT3D_FIELD(energy.mu_convex),

@@ -60,9 +60,11 @@ std::vector<NamedMethod> protocolMethods(const std::string& suite, const Learned
                                          bool ablation) {
   Parameters one_iteration;
   one_iteration.max_iterations = 1;
-  // The paper's method: the whole frustum, no component filter, no guard on the refinement.
+  // The paper's method: the whole frustum, one gamma for every box, no component filter, no
+  // guard on the refinement.
   Parameters paper;
-  paper.frustum.depth_reach = 0.0;
+  paper.frustum.depth_reach = paper.frustum.hidden_reach = 0.0;
+  paper.energy.gamma_reference_faces = 0.0;
   paper.component_filter.enabled = false;
   paper.guard.collapse_ratio = paper.guard.fallback_span = 0.0;
   std::vector<NamedMethod> methods = {{"box_only", boxOnly()},
@@ -87,7 +89,10 @@ std::vector<NamedMethod> protocolMethods(const std::string& suite, const Learned
          [](Parameters& p) { p.component_filter.occlusion_margin_links = 0.0; }},
         {"grabcut3d_without_guard",
          [](Parameters& p) { p.guard.collapse_ratio = p.guard.fallback_span = 0.0; }},
-        {"grabcut3d_without_visible_span", [](Parameters& p) { p.guard.visible_span = false; }}};
+        {"grabcut3d_without_visible_span", [](Parameters& p) { p.guard.visible_span = false; }},
+        {"grabcut3d_without_box_scaled_gamma",
+         [](Parameters& p) { p.energy.gamma_reference_faces = 0.0; }},
+        {"grabcut3d_without_hidden_reach", [](Parameters& p) { p.frustum.hidden_reach = 0.0; }}};
     for (const auto& [name, switch_off] : switched_off) {
       Parameters parameters;
       switch_off(parameters);
@@ -306,8 +311,9 @@ int main(int argc, char** argv) try {
       "grabcut3d_without_hole_bridge, grabcut3d_without_normal_filter, "
       "grabcut3d_without_box_edge, grabcut3d_without_filtered_sigma_u, "
       "grabcut3d_without_occlusion_join, grabcut3d_without_guard, "
-      "grabcut3d_without_visible_span; grabcut3d_paper is ours on "
-      "the whole frustum without the component filter and the guard)")(
+      "grabcut3d_without_visible_span, grabcut3d_without_box_scaled_gamma, "
+      "grabcut3d_without_hidden_reach; grabcut3d_paper is ours on the whole frustum with one "
+      "gamma, without the component filter and the guard)")(
       "label-digest", po::value(&label_digest),
       "write a line per prediction of ours and box_only (case, method, prompt, size, count, "
       "hash of the labels) to this file: scripts/compare_labels.sh compares two builds with it")(

@@ -100,6 +100,7 @@ TEST(ColourTerm, OneCutHasTheMinimumEnergyWithTheTerm) {
     parameters.max_iterations = 1;
     parameters.component_filter.enabled = false;
     parameters.energy.gamma = 0.5 + trial % 3;
+    parameters.energy.gamma_reference_faces = 0.0;  // this gamma, which the brute force uses
     parameters.colour.weight = 0.5 + trial % 4;
     parameters.colour.components = 1 + trial % 3;
     const SegmentationResult result =

@@ -28,6 +28,7 @@ SegmentationResult flatPatch(double gamma, int max_iterations, double collapse_r
   const testing::FlatScene scene = testing::flatScene();
   Parameters parameters = testing::flatSceneParameters(0.0);
   parameters.energy.gamma = gamma;
+  parameters.energy.gamma_reference_faces = 0.0;  // this gamma for the patch
   parameters.max_iterations = max_iterations;
   parameters.guard.collapse_ratio = collapse_ratio;
   parameters.guard.fallback_span = fallback_span;

@@ -26,8 +26,9 @@ void expectMinimumEnergy(double hard_background_cost) {
     Parameters parameters;
     parameters.max_iterations = 1;
     parameters.energy.hard_background_cost = hard_background_cost;
-    parameters.component_filter.enabled = false;  // the bare minimum cut
-    parameters.energy.gamma = 0.5 + trial % 5;    // vary the balance so both terms matter
+    parameters.component_filter.enabled = false;    // the bare minimum cut
+    parameters.energy.gamma = 0.5 + trial % 5;      // vary the balance so both terms matter
+    parameters.energy.gamma_reference_faces = 0.0;  // this gamma, which the brute force uses
     const GrabCutSolver solver(graph, parameters);
     const SegmentationResult result = solver.segment(Prompt::ofForeground(foreground));
     const DataTerm data = computeDataTerm(*graph, result.weights, foreground, parameters);
@@ -190,6 +191,45 @@ TEST(Segmentation, IbfsAndBoykovKolmogorovGiveTheSameSegmentation) {
   }
 }
 
+// gamma against the box's size: the data term sums over the faces of F and the smoothness over
+// the links of the cut, so a surface sampled k times finer (k^2 faces, k links across) needs k
+// times gamma for the same cut: gamma scales with the square root of F's faces.
+TEST(Segmentation, GammaScalesWithTheSquareRootOfTheFacesInTheBox) {
+  Parameters::Energy energy;
+  EXPECT_EQ(energy.gamma_reference_faces, 20000.0);  // the default
+  EXPECT_DOUBLE_EQ(effectiveGamma(energy, 20000), 150.0);
+  EXPECT_DOUBLE_EQ(effectiveGamma(energy, 80000), 300.0);
+  EXPECT_DOUBLE_EQ(effectiveGamma(energy, 5000), 75.0);
+  EXPECT_EQ(effectiveGamma(energy, 0), energy.gamma);
+  energy.gamma_reference_faces = 0.0;  // the paper's: one gamma for every box
+  EXPECT_EQ(effectiveGamma(energy, 5000), energy.gamma);
+  // The solver cuts with it and says so: the same energy as the fixed gamma it comes to.
+  MeshArrays mesh = testing::grid(16, 16);
+  for (auto& p : mesh.points)
+    if (p.x() >= 6 && p.x() <= 10 && p.y() >= 6 && p.y() <= 10) p.z() = 3.0f;
+  auto graph = std::make_shared<SurfaceGraph>(buildFaceGraph(mesh));
+  std::vector<std::uint8_t> box(graph->numNodes(), 0);
+  for (std::int32_t f = 0; f < graph->numNodes(); ++f) {
+    const Eigen::Vector3d& c = graph->positions[f];
+    box[f] = c.x() > 3 && c.x() < 13 && c.y() > 3 && c.y() < 13;
+  }
+  Parameters scaled;
+  scaled.energy.gamma_reference_faces = 1000.0;
+  const SegmentationResult by_size =
+      GrabCutSolver(graph, scaled).segment(Prompt::ofForeground(box));
+  const double expected = effectiveGamma(scaled.energy, by_size.initial_foreground);
+  EXPECT_DOUBLE_EQ(by_size.gamma, expected);
+  EXPECT_LT(by_size.gamma, 150.0);  // fewer faces than the reference
+  Parameters paper;
+  paper.energy.gamma_reference_faces = 0.0;
+  Parameters fixed = paper;
+  fixed.energy.gamma = expected;
+  const SegmentationResult by_hand = GrabCutSolver(graph, fixed).segment(Prompt::ofForeground(box));
+  EXPECT_EQ(by_size.labels, by_hand.labels);
+  EXPECT_DOUBLE_EQ(by_size.energy, by_hand.energy);
+  EXPECT_EQ(GrabCutSolver(graph, paper).segment(Prompt::ofForeground(box)).gamma, 150.0);
+}
+
 TEST(Segmentation, InvalidParametersAreNamed) {
   std::mt19937 random(5);
   auto graph = std::make_shared<SurfaceGraph>(testing::randomGraph(20, 3.0, random));
@@ -204,6 +244,9 @@ TEST(Segmentation, InvalidParametersAreNamed) {
       {"normal_filter.iterations", [](Parameters& p) { p.normal_filter.iterations = -1; }},
       {"box_edge.min_span", [](Parameters& p) { p.box_edge.min_span = 0.0; }},
       {"max_flow.ibfs_from_nodes", [](Parameters& p) { p.max_flow.ibfs_from_nodes = -1; }},
+      {"energy.gamma_reference_faces",
+       [](Parameters& p) { p.energy.gamma_reference_faces = -1.0; }},
+      {"frustum.hidden_reach", [](Parameters& p) { p.frustum.hidden_reach = -1.0; }},
       {"max_iterations", [](Parameters& p) { p.max_iterations = 0; }}};
   for (const auto& [name, spoil] : bad) {
     Parameters parameters;

@@ -169,6 +169,9 @@ TEST(ObjectFollower, TheHiddenReachHidesNothingOfADepthFrame) {
   const Recording recording(12);
   const Recording::View first = recording.frame(0);
   OrganizedFrameSegmenter segmenter;
+  Parameters none;
+  none.frustum.hidden_reach = 0.0;
+  segmenter.setParameters(none);
   const OrganizedFrameResult whole = segmenter.segment(first.cloud, userRect(first), first.camera);
   ASSERT_GT(iou(whole.mask, first.truth), 0.9);
   Parameters hidden;

@@ -58,7 +58,7 @@ def test_every_parameter_has_a_keyword():
     defaults = grabcut3d.parameter_defaults()
     fields = grabcut3d.parameter_fields()
     assert list(defaults) == list(fields)
-    assert len(defaults) == 30
+    assert len(defaults) == 31
     assert defaults["guard_collapse_ratio"] == 0.7
     assert fields["gamma"] == "energy.gamma" and defaults["gamma"] == 150.0
     assert fields["normal_filter_iterations"] == "normal_filter.iterations"
@@ -168,6 +168,12 @@ def test_class_parameters():
     grabcut.set_parameters()
     grabcut.segment()
     assert grabcut.result.iterations > 1
+    # gamma scales with the box's faces (energy.gamma_reference_faces), and the result says so
+    scaled = 150.0 * (grabcut.result.initial_foreground / 20000.0) ** 0.5
+    assert grabcut.result.gamma == pytest.approx(scaled)
+    grabcut.set_parameters(gamma_reference_faces=0.0)
+    grabcut.segment()
+    assert grabcut.result.gamma == 150.0
 
 
 def test_box_and_camera():

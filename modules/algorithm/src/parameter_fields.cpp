@@ -19,6 +19,7 @@ namespace {
 const std::vector<ParameterField>& parameterFields() {
   static const std::vector<ParameterField> fields = {
       GRABCUT3D_FIELD(energy.gamma),
+      GRABCUT3D_FIELD(energy.gamma_reference_faces),
       GRABCUT3D_FIELD(energy.alpha),
       GRABCUT3D_FIELD(energy.mu_convex),
       GRABCUT3D_FIELD(energy.mu_concave),

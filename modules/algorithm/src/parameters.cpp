@@ -26,6 +26,9 @@ void validateParameters(const Parameters& p) {
           p.energy.sigma_v, "a finite value > 0");
   require(std::isfinite(p.energy.sigma_u) && p.energy.sigma_u > 0.0, "energy.sigma_u",
           p.energy.sigma_u, "a finite value > 0");
+  require(std::isfinite(p.energy.gamma_reference_faces) && p.energy.gamma_reference_faces >= 0.0,
+          "energy.gamma_reference_faces", p.energy.gamma_reference_faces,
+          "a finite value >= 0 (0: gamma everywhere)");
   require(std::isfinite(p.energy.filtered_sigma_u_factor) && p.energy.filtered_sigma_u_factor > 0.0,
           "energy.filtered_sigma_u_factor", p.energy.filtered_sigma_u_factor, "a finite value > 0");
   require(p.energy.hard_background_cost > 0.0, "energy.hard_background_cost",
@@ -78,6 +81,11 @@ void validateParameters(const Parameters& p) {
           "an integer >= 0");
   require(p.max_iterations >= 1 && p.max_iterations <= 1000, "max_iterations", p.max_iterations,
           "an integer in [1, 1000]");
+}
+
+double effectiveGamma(const Parameters::Energy& energy, std::int64_t box_faces) {
+  if (!(energy.gamma_reference_faces > 0.0) || box_faces <= 0) return energy.gamma;
+  return energy.gamma * std::sqrt(static_cast<double>(box_faces) / energy.gamma_reference_faces);
 }
 
 }  // namespace grabcut3d

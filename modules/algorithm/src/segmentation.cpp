@@ -84,12 +84,14 @@ BoxForeground boxForeground(const SurfaceGraph& graph, const Prompt& prompt,
 
 SegmentationResult GrabCutSolver::segment(const Prompt& prompt) const {
   const SurfaceGraph& graph = *graph_;
-  const Parameters& p = parameters_;
   SegmentationResult result;
   StageTimer timer(result.timings, &listener_, &cancel_);
-  const BoxForeground box_region = boxForeground(graph, prompt, p.frustum, timer);
+  const BoxForeground box_region = boxForeground(graph, prompt, parameters_.frustum, timer);
   const NodeMask& box_foreground = box_region.foreground;
   result.initial_foreground = countSet(box_foreground);
+  Parameters p = parameters_;
+  p.energy.gamma = effectiveGamma(parameters_.energy, result.initial_foreground);
+  result.gamma = p.energy.gamma;
   double link_length = 0.0;  // the surface's sampling distance: the unit of discs and bridges
   {
     auto timing = timer.stage("weights");

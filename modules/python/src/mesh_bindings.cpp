@@ -131,6 +131,9 @@ void bindMesh(py::module_& m) {
                     "uncovered and a candidate taken instead).")
       .def_readonly("refused_iteration", &SegmentationResult::refused_iteration,
                     "The iteration the collapse guard refused (0: none).")
+      .def_readonly("gamma", &SegmentationResult::gamma,
+                    "The smoothness weight the cuts used (energy.gamma, scaled by the box's "
+                    "faces when energy.gamma_reference_faces > 0).")
       .def_readonly("energy", &SegmentationResult::energy, "E(L) of the final labels.")
       .def_readonly("energy_per_iteration", &SegmentationResult::energy_per_iteration)
       .def_readonly("initial_foreground", &SegmentationResult::initial_foreground,

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <limits>
 
 namespace grabcut3d {
@@ -10,7 +11,13 @@ namespace grabcut3d {
 struct Parameters {
   /// The energy E = sum U + gamma * sum V of the paper (section 2.2).
   struct Energy {
-    double gamma = 150.0;     ///< weight of the smoothness term against the data term
+    double gamma = 150.0;  ///< weight of the smoothness term against the data term
+    /// > 0: gamma holds for a box of this many faces, and scales with sqrt(faces in F / this)
+    /// (effectiveGamma): data sums over faces, smoothness over boundary links, so a surface
+    /// sampled k times finer needs k times gamma for the same cut. 0: gamma everywhere, as in
+    /// the paper. 20,000: about the faces of a box around a cup in a scene like the paper's
+    /// (362k faces), where its gamma was set (docs/parameters.md).
+    double gamma_reference_faces = 20000.0;
     double alpha = 0.25;      ///< D = alpha dDelta/<dDelta> + (1 - alpha) dTheta/<dTheta>
     double mu_convex = 0.1;   ///< dTheta = mu (1 - cos theta) on convex edges
     double mu_concave = 1.0;  ///< and on concave edges (the minima rule)
@@ -70,9 +77,8 @@ struct Parameters {
     /// F drops the frustum's nodes the boxes' cameras cannot see (more than 4 median links
     /// behind the surface around them) that lie more than this times the box's size behind
     /// the median depth of the surface seen (withinHiddenReach): the far side of a model framed
-    /// from one side; 0: off. Off by default: 1 is ahead on PSB in four folds of five, even in
-    /// the fifth (docs/parameters.md).
-    double hidden_reach = 0.0;
+    /// from one side; 0: off, as in the paper (docs/parameters.md).
+    double hidden_reach = 1.0;
   };
 
   /// The box as a constraint on the refinement (refinement_guard.h).
@@ -113,5 +119,9 @@ struct Parameters {
 
 /// Throws grabcut3d::Error naming the first parameter out of its range (as group.field).
 void validateParameters(const Parameters& parameters);
+
+/// The smoothness weight for a box of `box_faces` faces in F: energy.gamma, times
+/// sqrt(box_faces / energy.gamma_reference_faces) when that is > 0 (and box_faces > 0).
+double effectiveGamma(const Parameters::Energy& energy, std::int64_t box_faces);
 
 }  // namespace grabcut3d

@@ -32,6 +32,7 @@ struct SegmentationResult {
   /// uncovered and a candidate was taken instead).
   std::string fallback;
   int refused_iteration = 0;  ///< the iteration the collapse guard refused (0: none)
+  double gamma = 0.0;         ///< the smoothness weight the cuts used (effectiveGamma)
   /// E(L) of the final labels under the last data term (the box region's own data term when
   /// that region is the fallback).
   double energy = 0.0;
