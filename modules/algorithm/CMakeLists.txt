@@ -20,6 +20,7 @@ grabcut3d_add_module(algorithm
     src/large_page_allocator.cpp
     src/max_flow.cpp
     src/ibfs_max_flow.cpp
+    src/hpf_max_flow.cpp
     src/flow_network.cpp
     # refinement: the rules applied after each cut
     src/box_edge_prior.cpp

@@ -1,7 +1,8 @@
 // The max-flow solvers beside MaxFlow (BK), checked alike (a typed suite, so that another solver
-// is one more type): IbfsMaxFlow against Boost, brute force and MaxFlow's labels. Cancellation
-// is checked for both solvers, MaxFlow included.
+// is one more type): IbfsMaxFlow and HpfMaxFlow against Boost, brute force and MaxFlow's labels.
+// Cancellation is checked for every solver, MaxFlow included.
 #include "grabcut3d/algorithm/cancel_token.h"
+#include "grabcut3d/algorithm/hpf_max_flow.h"
 #include "grabcut3d/algorithm/ibfs_max_flow.h"
 #include "grabcut3d/algorithm/max_flow.h"
 
@@ -252,7 +253,7 @@ Problem gridProblem(Rng& rng, int width, int height, bool integer_only) {
 
 template <typename Solver>
 class MaxFlowSolverTest : public ::testing::Test {};
-using Solvers = ::testing::Types<IbfsMaxFlow>;
+using Solvers = ::testing::Types<IbfsMaxFlow, HpfMaxFlow>;
 TYPED_TEST_SUITE(MaxFlowSolverTest, Solvers);
 
 // CLRS (2nd ed.) Fig. 26.1, as in test_max_flow.cpp: flow 23, {v1, v2, v4} stay reachable.
@@ -633,13 +634,13 @@ TYPED_TEST(MaxFlowSolverTest, WarmStartChangesNeitherFlowNorCut) {
 
 // ---------------------------------------------------------------------------------------------
 
-// Cancellation, for both solvers: a set token stops solve() inside its search (the first poll
+// Cancellation, for every solver: a set token stops solve() inside its search (the first poll
 // reads the token) with Cancelled, and leaves no cut to read; with a fresh token the same
 // solver then gives a fresh solver's flow and cut, to the bit. The cancelled solve is a re-solve
 // after new terminal capacities, so MaxFlow must not reuse the trees it left half-grown.
 template <typename Solver>
 class CancelledSolveTest : public ::testing::Test {};
-using AllSolvers = ::testing::Types<MaxFlow, IbfsMaxFlow>;
+using AllSolvers = ::testing::Types<MaxFlow, IbfsMaxFlow, HpfMaxFlow>;
 TYPED_TEST_SUITE(CancelledSolveTest, AllSolvers);
 
 TYPED_TEST(CancelledSolveTest, ASetTokenStopsTheSolveAndTheNextSolveIsAFreshOne) {
