@@ -17,6 +17,7 @@
 #include "grabcut3d/algorithm/data_term.h"
 #include "grabcut3d/algorithm/edge_weights.h"
 #include "grabcut3d/algorithm/error.h"
+#include "grabcut3d/algorithm/hpf_max_flow.h"
 #include "grabcut3d/algorithm/ibfs_max_flow.h"
 #include "grabcut3d/algorithm/max_flow.h"
 #include "measure.h"
@@ -41,7 +42,7 @@ FlowNetworkData firstIterationNetwork(const MeshArrays& mesh,
 
 namespace {
 
-bool print_statistics = false;  // IBFS's counters on stderr (the flow subcommand)
+bool print_statistics = false;  // IBFS's and HPF's counters on stderr (the flow subcommand)
 
 template <typename Build, typename Solve, typename Side>
 SolverRuns time(const std::string& name, int repeat, int nodes, Build&& build, Solve&& solve,
@@ -105,6 +106,7 @@ FlowComparison compareMaxFlow(const FlowNetworkData& network, int repeat, int sl
   };
   auto build_ours = [&](bool warm) { return build(std::common_type<MaxFlow>(), warm); };
   auto build_ibfs = [&](bool warm) { return build(std::common_type<IbfsMaxFlow>(), warm); };
+  auto build_hpf = [&](bool warm) { return build(std::common_type<HpfMaxFlow>(), warm); };
   std::vector<std::uint8_t> labels(network.nodes);
   auto solve = [](auto& flow) { return flow.solve(); };
   auto side = [&labels](auto& flow, int v) {
@@ -127,6 +129,21 @@ FlowComparison compareMaxFlow(const FlowNetworkData& network, int repeat, int sl
                         << s.augmentations << " augmentations over " << s.path_arcs << " arcs, "
                         << s.orphans << " orphans, " << s.relabels << " relabels, " << s.freed
                         << " freed, " << s.sink_roots << " source roots turned sink roots\n";
+            return value;
+          },
+          side));
+    } else if (name == "hpf" || name == "hpf_warm") {
+      comparison.solvers.push_back(time(
+          name, repeat, network.nodes, build_hpf(name == "hpf_warm"),
+          [](HpfMaxFlow& flow) {
+            const double value = flow.solve();
+            const auto& s = flow.statistics();
+            if (print_statistics)
+              std::cerr << "hpf: " << s.waves << " waves, " << s.global_relabels
+                        << " global relabels, " << s.roots_processed << " roots processed, "
+                        << s.mergers << " mergers, " << s.push_arcs << " push arcs, " << s.splits
+                        << " splits, " << s.relabels << " relabels, " << s.arc_scans
+                        << " arc scans, " << s.gaps << " gap\n";
             return value;
           },
           side));
@@ -294,8 +311,9 @@ int runFlowFiles(const std::vector<std::string>& arguments) {
   options.add_options()("help,h", "show this help")(
       "files", po::value(&files)->required()->multitoken(), "network files (also positional)")(
       "solvers", po::value(&solver_list)->default_value(solver_list),
-      "comma-separated solvers; the first is the reference of 'nodes on another side'")(
-      "repeat", po::value(&repeat)->default_value(repeat), "repetitions of every solver");
+      "comma-separated solvers (also ibfs, hpf, hpf_warm); the first is the reference of 'nodes on "
+      "another side'")("repeat", po::value(&repeat)->default_value(repeat),
+                       "repetitions of every solver");
   po::positional_options_description positional;
   positional.add("files", -1);
   if (!apps::parseArguments(options, arguments, positional)) return 0;

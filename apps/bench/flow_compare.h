@@ -54,8 +54,9 @@ struct FlowComparison {
 /// relative (a flow value is a sum of many augmentations, each rounded against residuals:
 /// measured up to 5e-9 apart between solvers on these graphs).
 FlowComparison compareMaxFlow(const FlowNetworkData& network, int repeat, int slow_repeat);
-/// The same with a choice of solvers (those of allFlowSolvers() and "ibfs", IBFS without the
-/// warm start; the first one's labels are the reference of differing_from_ours).
+/// The same with a choice of solvers (those of allFlowSolvers(), "ibfs", IBFS without the warm
+/// start, and "hpf" / "hpf_warm", Hochbaum's pseudoflow without and with it; the first one's
+/// labels are the reference of differing_from_ours).
 FlowComparison compareMaxFlow(const FlowNetworkData& network, int repeat, int slow_repeat,
                               const std::vector<std::string>& solvers);
 std::vector<std::string> allFlowSolvers();

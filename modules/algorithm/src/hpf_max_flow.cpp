@@ -103,6 +103,7 @@ HpfMaxFlow::Capacity HpfMaxFlow::solve() {
 void HpfMaxFlow::buildCsr() {
   const int n = num_nodes_;
   nodes_.assign(n + 1, Node{});
+  label_.assign(n, 0);
   // Counting sort of arcs by tail; iterating edges in insertion order keeps it stable.
   std::vector<int> pos(n + 1, 0);
   for (const Edge& e : edges_) {
@@ -111,13 +112,13 @@ void HpfMaxFlow::buildCsr() {
   }
   for (int v = 0; v < n; ++v) pos[v + 1] += pos[v];
   for (int v = 0; v <= n; ++v) nodes_[v].first_arc = pos[v];
-  arcs_.assign(2 * edges_.size(), Arc{0, 0, 0});
+  arcs_.assign(2 * edges_.size(), Arc{0, 0, 0, 0});
   arc_cap_.assign(2 * edges_.size(), 0);
   for (const Edge& e : edges_) {
     const int a = pos[e.i]++;
     const int b = pos[e.j]++;
-    arcs_[a] = {e.j, b, e.cap_ij};
-    arcs_[b] = {e.i, a, e.cap_ji};
+    arcs_[a] = {e.j, b, e.cap_ij, e.cap_ji};
+    arcs_[b] = {e.i, a, e.cap_ji, e.cap_ij};
     arc_cap_[a] = e.cap_ij;
     arc_cap_[b] = e.cap_ji;
   }
@@ -154,26 +155,33 @@ bool HpfMaxFlow::run(Capacity infinity_substitute) {
     if (std::isinf(sub(source_cap_[v])) && std::isinf(sub(sink_cap_[v]))) return false;
   }
   for (std::size_t a = 0; a < arcs_.size(); ++a) arcs_[a].rcap = sub(arc_cap_[a]);
+  for (Arc& arc : arcs_) arc.back_rcap = arcs_[arc.rev].rcap;
   statistics_ = Statistics();
   for (int v = 0; v < n; ++v) {
     Node& node = nodes_[v];
     // Both terminal arcs saturated: min(cs, ct) goes straight through, the rest stays at v.
     node.excess = sub(source_cap_[v]) - sub(sink_cap_[v]);
     node.current = node.first_arc;
-    node.label = 1;
+    label_[v] = 1;
     node.parent = node.parent_arc = kNone;
     node.first_child = node.next_sibling = node.prev_sibling = kNone;
     node.scan_child = node.next_in_bucket = kNone;
   }
   applyWarmStart();
+  pushWaves();
   // A node that reaches a deficit at all does so within n - 1 arcs, so its valid label is <= n.
   top_label_ = n + 1;
   bucket_head_.assign(top_label_ + 1, kNone);
   bucket_tail_.assign(top_label_ + 1, kNone);
+  label_count_.assign(top_label_ + 1, 0);
   globalRelabel();
-  // A global relabel costs O(n + m); repeated once as much work has been done since the last.
-  const std::int64_t relabel_period = static_cast<std::int64_t>(n) + std::int64_t(arcs_.size());
-  for (int root; (root = popLowestStrongRoot()) != kNone;) {
+  // A global relabel costs O(n + m); it is repeated once twice as much work has been done since
+  // the last (measured on the 3.0M-node huge box: once per n + m, 18 relabels took a third of
+  // the solve; four times rarer, the merger scans and relabels grew as much as that saved).
+  const std::int64_t relabel_period =
+      2 * (static_cast<std::int64_t>(n) + std::int64_t(arcs_.size()));
+  gap_ = false;
+  for (int root; !gap_ && (root = popLowestStrongRoot()) != kNone;) {
     cancel_poll_.poll();
     if (!processRoot(root)) return false;
     if (work_since_relabel_ > relabel_period) globalRelabel();
@@ -191,12 +199,71 @@ void HpfMaxFlow::applyWarmStart() {
       if (arcs_[a].head != p) continue;
       const Capacity x = std::min(supply, arcs_[a].rcap);
       if (!(x > 0) || std::isinf(x)) continue;
-      arcs_[a].rcap -= x;
-      arcs_[arcs_[a].rev].rcap += x;
+      pushAlong(a, x);
       nodes_[v].excess -= x;
       nodes_[p].excess += x;
       supply -= x;
     }
+  }
+}
+
+void HpfMaxFlow::pushWaves() {
+  // IbfsMaxFlow::pushWaves' waves (see there): pushes down exact distances to the deficits,
+  // farthest first, so the spread excess of a weak data term merges and moves in bulk before
+  // the trees carry it one root at a time. Measured on the 3.0M-node huge box: 6-10 waves cut
+  // the push arcs of the mergers from 4.8e8 to 1.7e8 and the solve from 8-11 s to 5-6 s; more
+  // waves cost more than they save. Waves go on while one absorbs kWaveGain of the excess left.
+  constexpr double kWaveGain = 0.01;
+  constexpr int kMaxWaves = 8;
+  const int n = num_nodes_;
+  auto finiteExcess = [&] {
+    Capacity sum = 0;
+    for (int v = 0; v < n; ++v)
+      if (nodes_[v].excess > 0 && !std::isinf(nodes_[v].excess)) sum += nodes_[v].excess;
+    return sum;
+  };
+  Capacity excess = finiteExcess();
+  std::vector<int>& distance = wave_distance_;
+  for (int wave = 0; wave < kMaxWaves && excess > 0; ++wave) {
+    ++statistics_.waves;
+    cancel_poll_.poll();
+    distance.assign(n, -1);
+    queue_.clear();
+    for (int v = 0; v < n; ++v) {
+      if (nodes_[v].excess < 0) {
+        distance[v] = 0;
+        queue_.push_back(v);
+      }
+    }
+    for (std::size_t k = 0; k < queue_.size(); ++k) {
+      const int v = queue_[k];
+      for (int a = nodes_[v].first_arc, end = nodes_[v + 1].first_arc; a < end; ++a) {
+        const int u = arcs_[a].head;
+        if (distance[u] < 0 && arcs_[a].back_rcap > 0) {
+          distance[u] = distance[v] + 1;
+          queue_.push_back(u);
+        }
+      }
+    }
+    for (std::size_t k = queue_.size(); k-- > 0;) {
+      const int u = queue_[k];
+      if (!(nodes_[u].excess > 0)) continue;
+      const int below = distance[u] - 1;
+      for (int a = nodes_[u].first_arc, end = nodes_[u + 1].first_arc; a < end; ++a) {
+        const int v = arcs_[a].head;
+        if (distance[v] != below || !(arcs_[a].rcap > 0)) continue;
+        const Capacity x = std::min(nodes_[u].excess, arcs_[a].rcap);
+        if (std::isinf(x)) continue;
+        pushAlong(a, x);
+        nodes_[u].excess -= x;
+        nodes_[v].excess += x;
+        if (!(nodes_[u].excess > 0)) break;
+      }
+    }
+    const Capacity left = finiteExcess();
+    const bool stalled = !(excess - left >= kWaveGain * excess);
+    excess = left;
+    if (stalled) break;
   }
 }
 
@@ -211,20 +278,20 @@ void HpfMaxFlow::globalRelabel() {
     Node& node = nodes_[v];
     node.current = node.first_arc;
     if (node.excess < 0) {  // only roots hold an excess
-      node.label = 1;
+      label_[v] = 1;
       queue_.push_back(v);
     } else {
-      node.label = top_label_;
+      label_[v] = top_label_;
     }
   }
   for (std::size_t k = 0; k < queue_.size(); ++k) {
     cancel_poll_.poll();
     const int v = queue_[k];
-    const int next_label = nodes_[v].label + 1;
+    const int next_label = label_[v] + 1;
     for (int a = nodes_[v].first_arc, end = nodes_[v + 1].first_arc; a < end; ++a) {
       const int u = arcs_[a].head;
-      if (nodes_[u].label == top_label_ && arcs_[arcs_[a].rev].rcap > 0) {
-        nodes_[u].label = next_label;
+      if (label_[u] == top_label_ && arcs_[a].back_rcap > 0) {
+        label_[u] = next_label;
         queue_.push_back(u);
       }
     }
@@ -233,8 +300,10 @@ void HpfMaxFlow::globalRelabel() {
   // tails become roots without excess, i.e. weak.
   for (int v = 0; v < n; ++v) {
     const int p = nodes_[v].parent;
-    if (p != kNone && nodes_[v].label < nodes_[p].label) detach(v);
+    if (p != kNone && label_[v] < label_[p]) detach(v);
   }
+  std::fill(label_count_.begin(), label_count_.end(), 0);
+  for (int v = 0; v < n; ++v) ++label_count_[label_[v]];
   std::fill(bucket_head_.begin(), bucket_head_.end(), kNone);
   std::fill(bucket_tail_.begin(), bucket_tail_.end(), kNone);
   lowest_bucket_ = top_label_;
@@ -245,7 +314,7 @@ void HpfMaxFlow::globalRelabel() {
 
 void HpfMaxFlow::addStrongRoot(int node) {
   Node& nd = nodes_[node];
-  const int label = nd.label;
+  const int label = label_[node];
   if (label >= top_label_) return;  // reaches no deficit: stays strong, never processed
   nd.next_in_bucket = kNone;
   if (bucket_tail_[label] == kNone) {
@@ -260,9 +329,12 @@ void HpfMaxFlow::addStrongRoot(int node) {
 int HpfMaxFlow::popLowestStrongRoot() {
   // A root waits in one bucket at most: only the root being processed, split tails (new roots)
   // and the weak root a merger reaches change their strength or label, outside global relabels.
-  for (; lowest_bucket_ < top_label_; ++lowest_bucket_) {
+  while (lowest_bucket_ < top_label_) {
     const int v = bucket_head_[lowest_bucket_];
-    if (v == kNone) continue;
+    if (v == kNone) {
+      ++lowest_bucket_;
+      continue;
+    }
     bucket_head_[lowest_bucket_] = nodes_[v].next_in_bucket;
     if (bucket_head_[lowest_bucket_] == kNone) bucket_tail_[lowest_bucket_] = kNone;
     nodes_[v].next_in_bucket = kNone;
@@ -273,7 +345,7 @@ int HpfMaxFlow::popLowestStrongRoot() {
 
 bool HpfMaxFlow::processRoot(int root) {
   ++statistics_.roots_processed;
-  const int label = nodes_[root].label;
+  const int label = label_[root];
   // Depth-first over the tree's nodes of the root's label (monotony: they hang together below
   // the root); a node is relabelled once its children of that label are.
   int u = root;
@@ -283,7 +355,7 @@ bool HpfMaxFlow::processRoot(int root) {
     const int end = nodes_[u + 1].first_arc;
     for (int a = nu.current; a < end; ++a) {
       // Every node one label below the lowest strong root is weak.
-      if (arcs_[a].rcap > 0 && nodes_[arcs_[a].head].label == label - 1) {
+      if (arcs_[a].rcap > 0 && label_[arcs_[a].head] == label - 1) {
         statistics_.arc_scans += a - nu.current + 1;
         work_since_relabel_ += a - nu.current + 1;
         nu.current = a;
@@ -297,7 +369,7 @@ bool HpfMaxFlow::processRoot(int root) {
     for (;;) {
       Node& nd = nodes_[u];
       int c = nd.scan_child;
-      while (c != kNone && nodes_[c].label != label) c = nodes_[c].next_sibling;
+      while (c != kNone && label_[c] != label) c = nodes_[c].next_sibling;
       if (c != kNone) {
         nd.scan_child = nodes_[c].next_sibling;
         u = c;
@@ -306,9 +378,19 @@ bool HpfMaxFlow::processRoot(int root) {
       }
       // Every residual arc out of u leads to a label >= label: label + 1 stays valid.
       ++statistics_.relabels;
-      nd.label = label + 1;
+      --label_count_[label];
+      ++label_count_[label + 1];
+      label_[u] = label + 1;
       nd.current = nd.first_arc;
       if (u == root) {
+        // A gap: no node holds `label` any more. A residual path drops at most one label per
+        // arc, so no node above reaches a deficit, and every strong node is above (none was
+        // below the lowest strong root): phase 1 is over.
+        if (label_count_[label] == 0) {
+          ++statistics_.gaps;
+          gap_ = true;
+          return true;
+        }
         addStrongRoot(root);
         return true;
       }
@@ -365,13 +447,12 @@ bool HpfMaxFlow::merge(int tail, int arc) {
     }
     ++statistics_.push_arcs;
     ++work_since_relabel_;
-    Arc& up = arcs_[nodes_[x].parent_arc];
+    const int up = nodes_[x].parent_arc;
     Capacity& excess = nodes_[x].excess;
-    if (excess > up.rcap) {
-      const Capacity moved = up.rcap;
+    if (excess > arcs_[up].rcap) {
+      const Capacity moved = arcs_[up].rcap;
       excess -= moved;
-      up.rcap = 0;
-      arcs_[up.rev].rcap += moved;
+      pushAlong(up, moved);  // leaves exactly 0
       nodes_[p].excess += moved;
       ++statistics_.splits;
       detach(x);
@@ -379,8 +460,7 @@ bool HpfMaxFlow::merge(int tail, int arc) {
       if (!(moved > 0)) return true;
     } else {
       if (std::isinf(excess)) return false;  // infinite excess over an infinite arc
-      up.rcap -= excess;
-      arcs_[up.rev].rcap += excess;
+      pushAlong(up, excess);
       nodes_[p].excess += excess;
       excess = 0;
     }

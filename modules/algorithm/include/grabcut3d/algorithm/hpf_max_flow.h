@@ -30,11 +30,15 @@ namespace grabcut3d {
 /// cannot take all of it is saturated and split, its tail becoming a strong root with the rest.
 /// Not found: each walked node is relabelled to l + 1 after its children with label l, and the
 /// root goes to bucket l + 1. Phase 1 ends when no strong root is left below the top label: the
-/// strong nodes then have no residual arc to a weak one. The labels start as exact distances to
-/// the deficits (a breadth-first search backwards through residual arcs; nodes that reach none
-/// get the top label and are never processed), and that global relabel is repeated once the
-/// work since the last one exceeds the network's size (tree arcs that break monotony are split
-/// then, their tails becoming roots without excess). No phase 2: the cut needs no flow.
+/// strong nodes then have no residual arc to a weak one. Before phase 1, up to 8 of IbfsMaxFlow's
+/// waves of pushes down exact distances to the deficits move the spread excess of a weak data
+/// term in bulk. The labels start as exact distances to the deficits (a breadth-first search
+/// backwards through residual arcs; nodes that reach none get the top label and are never
+/// processed), and that global relabel is repeated once the work since the last one exceeds
+/// twice the network's size (tree arcs that break monotony are split then, their tails becoming
+/// roots without excess). A label left empty by a relabel is a gap, and in the lowest-label
+/// order every strong node is then above it, cut off from the deficits: phase 1 ends there. No
+/// phase 2: the cut needs no flow.
 ///
 /// Source-side convention (as MaxFlow): after solve(), isSourceSide(i) is true exactly for the
 /// nodes reachable from a positive excess in the residual graph (one breadth-first search at the
@@ -55,10 +59,11 @@ namespace grabcut3d {
 /// index order; the same calls give bit-identical cuts, values and labels.
 ///
 /// Complexity: O(n^2 m) for the lowest-label variant as written (simple trees; Hochbaum's
-/// O(m n log n) needs dynamic trees), plus O(n + m) per global relabel, at most one per O(n + m)
-/// work. Memory: 16 bytes per arc (two per edge) and 8 more for its original capacity, 48 bytes
-/// per node, 8 per label for the buckets (n + 2 labels) and up to 4 for a queue, and 24 bytes per
-/// edge for the input copy.
+/// O(m n log n) needs dynamic trees), plus O(n + m) per wave and per global relabel, at most one
+/// per O(n + m) work. Memory: 24 bytes per arc (two per edge: head, opposite arc, residual and
+/// the opposite's residual) and 8 more for its original capacity, 52 bytes per node (44 in the
+/// node, 4 for its label, 4 for its distance in the waves), 12 per label for the buckets and the
+/// label counts (n + 2 labels), up to 4 for a queue, and 24 bytes per edge for the input copy.
 class HpfMaxFlow {
  public:
   using Capacity = double;
@@ -103,8 +108,8 @@ class HpfMaxFlow {
 
   /// Counters of the last solve(), for the bench.
   struct Statistics {
-    std::int64_t global_relabels = 0, roots_processed = 0, mergers = 0, push_arcs = 0, splits = 0,
-                 relabels = 0, arc_scans = 0;
+    std::int64_t waves = 0, global_relabels = 0, roots_processed = 0, mergers = 0, push_arcs = 0,
+                 splits = 0, relabels = 0, arc_scans = 0, gaps = 0;
   };
   const Statistics& statistics() const { return statistics_; }
 
@@ -119,7 +124,18 @@ class HpfMaxFlow {
     int head;       // node the arc points to
     int rev;        // index of the opposite arc head→tail
     Capacity rcap;  // residual capacity
+    // A copy of the opposite arc's rcap: the breadth-first searches backwards read it with the
+    // node's own arcs instead of at a random place (they were half of the solve on 3M nodes).
+    Capacity back_rcap;
   };
+  void pushAlong(int arc, Capacity x) {
+    Arc& a = arcs_[arc];
+    Arc& r = arcs_[a.rev];
+    a.rcap -= x;
+    r.back_rcap = a.rcap;
+    r.rcap += x;
+    a.back_rcap = r.rcap;
+  }
   struct Node {
     Capacity excess;  // non-zero only at roots: > 0 strong, <= 0 weak
     int first_arc;    // CSR offset; node num_nodes_ is a sentinel
@@ -138,6 +154,7 @@ class HpfMaxFlow {
   void buildCsr();
   bool run(Capacity infinity_substitute);
   void applyWarmStart();
+  void pushWaves();
   void globalRelabel();
   bool processRoot(int root);
   bool merge(int tail, int arc);
@@ -155,10 +172,16 @@ class HpfMaxFlow {
   detail::LargeArray<Capacity> sink_cap_;
 
   detail::LargeArray<Node> nodes_;
+  // Valid, monotone labels; top_label_: never processed. Apart from the nodes: the scans for
+  // merger arcs and the global relabels read the labels of neighbours.
+  detail::LargeArray<int> label_;
   detail::LargeArray<Arc> arcs_;
   detail::LargeArray<Capacity> arc_cap_;  // original capacity of each CSR arc
   std::vector<int> bucket_head_, bucket_tail_;
+  std::vector<int> label_count_;  // nodes per label
+  bool gap_ = false;              // a label fell empty: phase 1 is over
   std::vector<int> queue_;
+  std::vector<int> wave_distance_;
   int lowest_bucket_ = 0;
   int top_label_ = 0;
   std::int64_t work_since_relabel_ = 0;
