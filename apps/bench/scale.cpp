@@ -174,6 +174,7 @@ int runScale(const std::vector<std::string>& arguments) {
   std::int64_t small_box_faces = 20000, huge_box_faces = 3000000;
   double big_from = 3e6;
   int ibfs_from_nodes = Parameters().max_flow.ibfs_from_nodes;
+  int hpf_from_nodes = Parameters().max_flow.hpf_from_nodes;
   bool quick = false, no_baseline = false, no_flow = false, no_plot = false, no_touch = false,
        fixed_mmap_threshold = false;
   po::options_description options(
@@ -204,9 +205,11 @@ int runScale(const std::vector<std::string>& arguments) {
                            "output folder for bench.md, bench.json, bench.png")(
       "no-baseline", po::bool_switch(&no_baseline), "skip the baseline pipeline")(
       "no-flow", po::bool_switch(&no_flow), "skip the max-flow comparison")(
+      "hpf-from-nodes", po::value(&hpf_from_nodes)->default_value(hpf_from_nodes),
+      "ours: max_flow.hpf_from_nodes (networks of at least this many nodes are cut by HPF)")(
       "ibfs-from-nodes", po::value(&ibfs_from_nodes)->default_value(ibfs_from_nodes),
-      "ours: max_flow.ibfs_from_nodes (networks of at least this many nodes are cut by IBFS, "
-      "smaller ones by BK)")(
+      "ours: max_flow.ibfs_from_nodes (networks of at least this many nodes, but fewer than "
+      "--hpf-from-nodes, are cut by IBFS, smaller ones by BK)")(
       "save-networks", po::value(&save_networks),
       "write every case's first-iteration flow network (the huge box's too) to "
       "DIR/SIZE_BOX.flow, for `grabcut3d_bench flow`")("no-plot", po::bool_switch(&no_plot),
@@ -243,6 +246,7 @@ int runScale(const std::vector<std::string>& arguments) {
 
   Parameters parameters;  // the defaults: keep_largest_component on, for both pipelines
   parameters.max_flow.ibfs_from_nodes = ibfs_from_nodes;
+  parameters.max_flow.hpf_from_nodes = hpf_from_nodes;
   {
     // Warm-up in this process, so that the children inherit resolved symbols and touched code
     // instead of paying for them inside the first timed stage.

@@ -69,9 +69,12 @@ const std::vector<ParameterOption> kOptions = {
      "final labels spanning less of the box fall back to the best candidate (0: off)"},
     {"visible-span", GRABCUT3D_FIELD(guard.visible_span),
      "the guard's spans count only what the box cameras see of the object"},
+    {"hpf-from-nodes", GRABCUT3D_FIELD(max_flow.hpf_from_nodes),
+     "cut flow networks of at least this many nodes with Hochbaum's pseudoflow (HPF) instead of "
+     "Boykov-Kolmogorov (the same labels; only the time differs)"},
     {"ibfs-from-nodes", GRABCUT3D_FIELD(max_flow.ibfs_from_nodes),
-     "cut flow networks of at least this many nodes with IBFS instead of Boykov-Kolmogorov "
-     "(the same labels; only the time differs)"},
+     "cut flow networks of at least this many nodes, but fewer than --hpf-from-nodes, with IBFS "
+     "instead of Boykov-Kolmogorov (the same labels; only the time differs)"},
     {"max-iterations", GRABCUT3D_FIELD(max_iterations), "cap on the refinement's graph-cut solves"},
 };
 

@@ -110,6 +110,12 @@ TEST(Cancellation, TheSameWithIbfs) {
   expectCancelledAtEveryStage(ibfs);
 }
 
+TEST(Cancellation, TheSameWithHpf) {
+  Parameters hpf;
+  hpf.max_flow.hpf_from_nodes = 0;
+  expectCancelledAtEveryStage(hpf);
+}
+
 TEST(Cancellation, ATokenSetBeforeSegmentStopsItAtItsFirstStage) {
   const PlateauScene scene;
   GrabCutSolver solver(scene.graph, Parameters());

@@ -87,12 +87,14 @@ TEST(FlowNetwork, CutHasTheLeastEnergyAndTheFlowEqualsItsCapacity) {
     const double best =
         testing::bruteForceMinimumEnergy(c.graph, c.weights, c.data, c.foreground, c.parameters);
     NodeMask labels[2];
-    for (int run = 0; run < 4; ++run) {  // BK and IBFS, each cold and warm
+    for (int run = 0; run < 6; ++run) {  // BK, IBFS and HPF, each cold and warm
       const int warm = run % 2;
       Parameters::MaxFlowSolver solver;
       solver.ibfs_from_nodes = run < 2 ? 1 << 30 : 0;
+      solver.hpf_from_nodes = run < 4 ? 1 << 30 : 0;
       FlowNetwork network(c.graph, c.weights, c.foreground, c.parameters.energy, solver);
-      EXPECT_EQ(network.usesIbfs(), run >= 2);
+      EXPECT_EQ(network.usesIbfs(), run == 2 || run == 3);
+      EXPECT_EQ(network.usesHpf(), run >= 4);
       network.setCapacities(c.data, ColourTerm(), c.foreground, {});
       if (warm) network.setWarmStart(c.data);
       const double flow = network.solve();

@@ -22,7 +22,7 @@ TEST(ParameterFields, EachNameHasItsOwnField) {
     fields.insert(std::visit([&](auto in) -> const void* { return &in(parameters); }, field.in));
   }
   EXPECT_EQ(fields.size(), names.size());
-  EXPECT_EQ(names.size(), 29u);  // every field of parameters.h
+  EXPECT_EQ(names.size(), 30u);  // every field of parameters.h
 }
 
 TEST(ParameterFields, ANameSetsThatField) {

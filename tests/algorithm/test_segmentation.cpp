@@ -150,13 +150,16 @@ TEST(Segmentation, IsDeterministic) {
   EXPECT_EQ(a.iterations, b.iterations);
 }
 
-// The max-flow solver is a matter of time only: IBFS for every network and BK for every network
-// give the same labels, iterations and energies through the whole refinement (grids with a
-// plateau, so the cut has long ties-free boundaries; random graphs with hard background).
-TEST(Segmentation, IbfsAndBoykovKolmogorovGiveTheSameSegmentation) {
-  Parameters bk, ibfs;
+// The max-flow solver is a matter of time only: IBFS, HPF and BK, each for every network, give
+// the same labels, iterations and energies through the whole refinement (grids with a plateau,
+// so the cut has long ties-free boundaries; random graphs with hard background).
+TEST(Segmentation, IbfsHpfAndBoykovKolmogorovGiveTheSameSegmentation) {
+  Parameters bk, ibfs, hpf;
   bk.max_flow.ibfs_from_nodes = std::numeric_limits<int>::max();  // never IBFS
+  bk.max_flow.hpf_from_nodes = std::numeric_limits<int>::max();   // never HPF
   ibfs.max_flow.ibfs_from_nodes = 0;                              // always IBFS
+  ibfs.max_flow.hpf_from_nodes = std::numeric_limits<int>::max();
+  hpf.max_flow.hpf_from_nodes = 0;  // always HPF
   std::mt19937 random(8);
   for (int trial = 0; trial < 12; ++trial) {
     std::shared_ptr<SurfaceGraph> graph;
@@ -175,18 +178,22 @@ TEST(Segmentation, IbfsAndBoykovKolmogorovGiveTheSameSegmentation) {
     } else {
       graph = std::make_shared<SurfaceGraph>(testing::randomGraph(400, 3.0, random));
       foreground = testing::randomMask(400, 0.7, random);
-      bk.energy.gamma = ibfs.energy.gamma = 0.5 + trial % 3;
+      bk.energy.gamma = ibfs.energy.gamma = hpf.energy.gamma = 0.5 + trial % 3;
     }
     const SegmentationResult a = GrabCutSolver(graph, bk).segment(Prompt::ofForeground(foreground));
     const SegmentationResult b =
         GrabCutSolver(graph, ibfs).segment(Prompt::ofForeground(foreground));
+    const SegmentationResult c =
+        GrabCutSolver(graph, hpf).segment(Prompt::ofForeground(foreground));
     SCOPED_TRACE(::testing::Message() << "trial " << trial);
-    EXPECT_EQ(a.labels, b.labels);
-    EXPECT_EQ(a.iterations, b.iterations);
-    ASSERT_EQ(a.energy_per_iteration.size(), b.energy_per_iteration.size());
-    for (std::size_t k = 0; k < a.energy_per_iteration.size(); ++k)
-      EXPECT_NEAR(a.energy_per_iteration[k], b.energy_per_iteration[k],
-                  1e-9 * (1 + std::abs(a.energy_per_iteration[k])));
+    for (const SegmentationResult* other : {&b, &c}) {
+      EXPECT_EQ(a.labels, other->labels);
+      EXPECT_EQ(a.iterations, other->iterations);
+      ASSERT_EQ(a.energy_per_iteration.size(), other->energy_per_iteration.size());
+      for (std::size_t k = 0; k < a.energy_per_iteration.size(); ++k)
+        EXPECT_NEAR(a.energy_per_iteration[k], other->energy_per_iteration[k],
+                    1e-9 * (1 + std::abs(a.energy_per_iteration[k])));
+    }
   }
 }
 
@@ -203,6 +210,7 @@ TEST(Segmentation, InvalidParametersAreNamed) {
        }},
       {"normal_filter.iterations", [](Parameters& p) { p.normal_filter.iterations = -1; }},
       {"box_edge.min_span", [](Parameters& p) { p.box_edge.min_span = 0.0; }},
+      {"max_flow.hpf_from_nodes", [](Parameters& p) { p.max_flow.hpf_from_nodes = -1; }},
       {"max_flow.ibfs_from_nodes", [](Parameters& p) { p.max_flow.ibfs_from_nodes = -1; }},
       {"max_iterations", [](Parameters& p) { p.max_iterations = 0; }}};
   for (const auto& [name, spoil] : bad) {

@@ -58,7 +58,7 @@ def test_every_parameter_has_a_keyword():
     defaults = grabcut3d.parameter_defaults()
     fields = grabcut3d.parameter_fields()
     assert list(defaults) == list(fields)
-    assert len(defaults) == 29
+    assert len(defaults) == 30
     assert defaults["guard_collapse_ratio"] == 0.7
     assert fields["gamma"] == "energy.gamma" and defaults["gamma"] == 150.0
     assert fields["normal_filter_iterations"] == "normal_filter.iterations"

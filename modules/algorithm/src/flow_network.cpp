@@ -22,11 +22,14 @@ FlowNetwork::FlowNetwork(const SurfaceGraph& graph, const EdgeWeights& weights,
       graph_node_.push_back(i);
     }
   }
-  use_ibfs_ = numFlowNodes() >= solver.ibfs_from_nodes;
+  // HPF's threshold first: where both are met, HPF is the faster (docs/benchmarks.md).
+  solver_ = numFlowNodes() >= solver.hpf_from_nodes    ? Solver::kHpf
+            : numFlowNodes() >= solver.ibfs_from_nodes ? Solver::kIbfs
+                                                       : Solver::kBoykovKolmogorov;
   withSolver([&](auto& flow) { flow.reset(numFlowNodes()); });
   // Every refinement renormalises the whole data term, so the previous residual graph is a
   // poor start (measured: slower than a fresh, warm-started solve); the network is kept, the
-  // flow restarts (IbfsMaxFlow always does).
+  // flow restarts (IbfsMaxFlow and HpfMaxFlow always do).
   flow_.setReuse(false);
   boundary_capacity_.assign(graph_node_.size(), 0.0);
   std::size_t inner_links = 0;

@@ -45,6 +45,7 @@ const std::vector<ParameterField>& parameterFields() {
       GRABCUT3D_FIELD(guard.collapse_ratio),
       GRABCUT3D_FIELD(guard.fallback_span),
       GRABCUT3D_FIELD(guard.visible_span),
+      GRABCUT3D_FIELD(max_flow.hpf_from_nodes),
       GRABCUT3D_FIELD(max_flow.ibfs_from_nodes),
       GRABCUT3D_FIELD(max_iterations),
   };

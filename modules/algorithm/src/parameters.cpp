@@ -72,6 +72,8 @@ void validateParameters(const Parameters& p) {
           p.guard.collapse_ratio, "a value in [0, 1] (0 turns the collapse guard off)");
   require(p.guard.fallback_span >= 0.0 && p.guard.fallback_span <= 1.0, "guard.fallback_span",
           p.guard.fallback_span, "a value in [0, 1] (0 turns the fallback off)");
+  require(p.max_flow.hpf_from_nodes >= 0, "max_flow.hpf_from_nodes", p.max_flow.hpf_from_nodes,
+          "an integer >= 0");
   require(p.max_flow.ibfs_from_nodes >= 0, "max_flow.ibfs_from_nodes", p.max_flow.ibfs_from_nodes,
           "an integer >= 0");
   require(p.max_iterations >= 1 && p.max_iterations <= 1000, "max_iterations", p.max_iterations,

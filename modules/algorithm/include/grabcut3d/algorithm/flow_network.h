@@ -7,6 +7,7 @@
 #include "grabcut3d/algorithm/colour_term.h"
 #include "grabcut3d/algorithm/data_term.h"
 #include "grabcut3d/algorithm/edge_weights.h"
+#include "grabcut3d/algorithm/hpf_max_flow.h"
 #include "grabcut3d/algorithm/ibfs_max_flow.h"
 #include "grabcut3d/algorithm/max_flow.h"
 #include "grabcut3d/algorithm/node_mask.h"
@@ -37,8 +38,9 @@ double cutCapacity(const FlowNetworkArrays& network, const std::vector<std::uint
 /// only the foreground it is built for takes part; the links from it to B become sink capacity,
 /// since B is fixed to 0. Nodes that later leave F stay in the network, pinned to the sink.
 /// Built once per segmentation: only the terminal capacities change between iterations.
-/// The graph and weights must outlive the network. `solver` picks MaxFlow or IbfsMaxFlow by the
-/// network's node count (Parameters::MaxFlowSolver); both give the same minimum cut.
+/// The graph and weights must outlive the network. `solver` picks MaxFlow, IbfsMaxFlow or
+/// HpfMaxFlow by the network's node count (Parameters::MaxFlowSolver); all give the same minimum
+/// cut.
 class FlowNetwork {
  public:
   FlowNetwork(const SurfaceGraph& graph, const EdgeWeights& weights, const NodeMask& foreground,
@@ -64,8 +66,10 @@ class FlowNetwork {
   NodeMask labels() const;
 
   int numFlowNodes() const { return static_cast<int>(graph_node_.size()); }
-  /// True when the network is cut by IbfsMaxFlow, false for MaxFlow.
-  bool usesIbfs() const { return use_ibfs_; }
+  /// True when the network is cut by IbfsMaxFlow.
+  bool usesIbfs() const { return solver_ == Solver::kIbfs; }
+  /// True when the network is cut by HpfMaxFlow.
+  bool usesHpf() const { return solver_ == Solver::kHpf; }
 
   /// The network with the capacities of `data` (no colour, no constraints) and its warm start,
   /// as arrays: exactly what setCapacities and setWarmStart give this network's solver.
@@ -74,14 +78,16 @@ class FlowNetwork {
  private:
   template <typename Visit>
   void forEachLink(Visit&& visit) const;
-  // f(solver) with the solver in use; both have MaxFlow's interface.
+  // f(solver) with the solver in use; all have MaxFlow's interface.
   template <typename F>
   decltype(auto) withSolver(F&& f) {
-    return use_ibfs_ ? f(ibfs_) : f(flow_);
+    if (solver_ == Solver::kHpf) return f(hpf_);
+    return solver_ == Solver::kIbfs ? f(ibfs_) : f(flow_);
   }
   template <typename F>
   decltype(auto) withSolver(F&& f) const {
-    return use_ibfs_ ? f(ibfs_) : f(flow_);
+    if (solver_ == Solver::kHpf) return f(hpf_);
+    return solver_ == Solver::kIbfs ? f(ibfs_) : f(flow_);
   }
   void terminalCapacities(std::size_t v, const DataTerm& data, const ColourTerm& colour,
                           const NodeMask& foreground, const NodeConstraints& constraints,
@@ -96,9 +102,11 @@ class FlowNetwork {
   std::vector<std::int32_t> flow_node_;   // per graph node, -1 when fixed to background
   std::vector<std::int32_t> graph_node_;  // per flow node
   std::vector<double> boundary_capacity_;
-  bool use_ibfs_ = false;
-  MaxFlow flow_;      // when !use_ibfs_
-  IbfsMaxFlow ibfs_;  // when use_ibfs_
+  enum class Solver { kBoykovKolmogorov, kIbfs, kHpf };
+  Solver solver_ = Solver::kBoykovKolmogorov;
+  MaxFlow flow_;      // when kBoykovKolmogorov
+  IbfsMaxFlow ibfs_;  // when kIbfs
+  HpfMaxFlow hpf_;    // when kHpf
 };
 
 }  // namespace grabcut3d

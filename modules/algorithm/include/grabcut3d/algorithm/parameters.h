@@ -80,15 +80,17 @@ struct Parameters {
     bool visible_span = true;
   };
 
-  /// Which max-flow solver cuts a network: IbfsMaxFlow for networks of at least ibfs_from_nodes
-  /// flow nodes, MaxFlow (Boykov–Kolmogorov) for smaller ones, both with the data term's warm
-  /// start. Both give the smallest minimum cut, so the labels are the same (to rounding on
-  /// ties); only the time differs. The default is the bench's measured rule (docs/benchmarks.md,
-  /// "Max-flow solvers"): on the 3.0M-node network of the 10M-face scene's huge box IBFS solves
-  /// in 29-33 s against BK's 51-52 s (the huge box end to end: 36 s against 58 s); at 1.0M
-  /// nodes the two tie, and below BK with the warm start is as fast or up to 4 times faster.
+  /// Which max-flow solver cuts a network: HpfMaxFlow (Hochbaum's pseudoflow) for networks of
+  /// at least hpf_from_nodes flow nodes, else IbfsMaxFlow for at least ibfs_from_nodes, else
+  /// MaxFlow (Boykov–Kolmogorov); all with the data term's warm start. All give the smallest
+  /// minimum cut, so the labels are the same (to rounding on ties); only the time differs. The
+  /// default is the bench's measured rule (docs/benchmarks.md, "Max-flow solvers"): on the
+  /// 3.0M-node network of the 10M-face scene's huge box HPF solves in about 6 s against IBFS's
+  /// 29 s and BK's 51 s; at 1.0M nodes HPF and BK tie, and below BK with the warm start is as
+  /// fast or faster. IBFS is nowhere the fastest, so it is off by default.
   struct MaxFlowSolver {
-    int ibfs_from_nodes = 1500000;  ///< 0: always IBFS; above any network: never
+    int hpf_from_nodes = 1500000;      ///< 0: always HPF; above any network: never
+    int ibfs_from_nodes = 2147483647;  ///< below hpf_from_nodes; 0: always IBFS there
   };
 
   Energy energy;
