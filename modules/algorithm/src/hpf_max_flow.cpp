@@ -175,9 +175,11 @@ bool HpfMaxFlow::run(Capacity infinity_substitute) {
   bucket_tail_.assign(top_label_ + 1, kNone);
   label_count_.assign(top_label_ + 1, 0);
   globalRelabel();
-  // A global relabel costs O(n + m); it is repeated once twice as much work has been done since
-  // the last (measured on the 3.0M-node huge box: once per n + m, 18 relabels took a third of
-  // the solve; four times rarer, the merger scans and relabels grew as much as that saved).
+  // A global relabel costs O(n + m); it is repeated once 2 (n + m) of work has been done since
+  // the last. Measured on the 3.0M-node huge box: every n + m, 59 relabels (without waves) and
+  // 10.9 s; every 2 (n + m), 18 relabels, still a third of the solve; 4 or 8 times rarer, the
+  // merger scans and relabels grew about as much as that saved, and the 244k-node loose box
+  // slowed down.
   const std::int64_t relabel_period =
       2 * (static_cast<std::int64_t>(n) + std::int64_t(arcs_.size()));
   gap_ = false;
