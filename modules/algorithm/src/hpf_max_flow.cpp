@@ -167,6 +167,7 @@ bool HpfMaxFlow::run(Capacity infinity_substitute) {
     node.first_child = node.next_sibling = node.prev_sibling = kNone;
     node.scan_child = node.next_in_bucket = kNone;
   }
+  queue_.reserve(n);  // once: every search's queue holds each node at most once
   applyWarmStart();
   pushWaves();
   // A node that reaches a deficit at all does so within n - 1 arcs, so its valid label is <= n.
@@ -225,7 +226,7 @@ void HpfMaxFlow::pushWaves() {
     return sum;
   };
   Capacity excess = finiteExcess();
-  std::vector<int>& distance = wave_distance_;
+  auto& distance = wave_distance_;
   for (int wave = 0; wave < kMaxWaves && excess > 0; ++wave) {
     ++statistics_.waves;
     cancel_poll_.poll();

@@ -177,11 +177,13 @@ class HpfMaxFlow {
   detail::LargeArray<int> label_;
   detail::LargeArray<Arc> arcs_;
   detail::LargeArray<Capacity> arc_cap_;  // original capacity of each CSR arc
-  std::vector<int> bucket_head_, bucket_tail_;
-  std::vector<int> label_count_;  // nodes per label
-  bool gap_ = false;              // a label fell empty: phase 1 is over
-  std::vector<int> queue_;
-  std::vector<int> wave_distance_;
+  // Per-solve working arrays of n + 2 or n entries, in huge pages too (a first touch of a 4 KiB
+  // page costs a trap).
+  detail::LargeArray<int> bucket_head_, bucket_tail_;
+  detail::LargeArray<int> label_count_;  // nodes per label
+  bool gap_ = false;                     // a label fell empty: phase 1 is over
+  detail::LargeArray<int> queue_;
+  detail::LargeArray<int> wave_distance_;
   int lowest_bucket_ = 0;
   int top_label_ = 0;
   std::int64_t work_since_relabel_ = 0;
