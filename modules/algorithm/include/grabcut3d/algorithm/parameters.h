@@ -85,9 +85,10 @@ struct Parameters {
   /// MaxFlow (Boykov–Kolmogorov); all with the data term's warm start. All give the smallest
   /// minimum cut, so the labels are the same (to rounding on ties); only the time differs. The
   /// default is the bench's measured rule (docs/benchmarks.md, "Max-flow solvers"): on the
-  /// 3.0M-node network of the 10M-face scene's huge box HPF solves in about 6 s against IBFS's
-  /// 29 s and BK's 51 s; at 1.0M nodes HPF and BK tie, and below BK with the warm start is as
-  /// fast or faster. IBFS is nowhere the fastest, so it is off by default.
+  /// 3.0M-node network of the 10M-face scene's huge box HPF solves in about 5 s against IBFS's
+  /// 17 s and BK's 27 s (the box end to end: 8 s against 20 s and 29 s); at 1.0M nodes HPF and
+  /// BK tie, and below BK with the warm start is as fast or faster. IBFS is nowhere the fastest,
+  /// so it is off by default.
   struct MaxFlowSolver {
     int hpf_from_nodes = 1500000;      ///< 0: always HPF; above any network: never
     int ibfs_from_nodes = 2147483647;  ///< below hpf_from_nodes; 0: always IBFS there
