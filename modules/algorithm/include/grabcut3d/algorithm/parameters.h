@@ -87,8 +87,8 @@ struct Parameters {
   /// default is the bench's measured rule (docs/benchmarks.md, "Max-flow solvers"): on the
   /// 3.0M-node network of the 10M-face scene's huge box HPF solves in about 5 s against IBFS's
   /// 17 s and BK's 27 s (the box end to end: 8 s against 20 s and 29 s); at 1.0M nodes HPF and
-  /// BK tie, and below BK with the warm start is as fast or faster. IBFS is nowhere the fastest,
-  /// so it is off by default.
+  /// BK tie, and below BK with the warm start is as fast or faster (IBFS is ahead of it only on a
+  /// 20k-node box, by 0.1 ms), so IBFS is off by default.
   struct MaxFlowSolver {
     int hpf_from_nodes = 1500000;      ///< 0: always HPF; above any network: never
     int ibfs_from_nodes = 2147483647;  ///< below hpf_from_nodes; 0: always IBFS there
