@@ -19,6 +19,7 @@ grabcut3d_add_module(algorithm
     # solver: max-flow on flat arrays, the s-t network of the cut
     src/large_page_allocator.cpp
     src/max_flow.cpp
+    src/max_flow_checks.cpp
     src/ibfs_max_flow.cpp
     src/hpf_max_flow.cpp
     src/flow_network.cpp

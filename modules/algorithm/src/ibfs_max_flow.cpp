@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "max_flow_checks.h"
+
 namespace grabcut3d {
 
 namespace {
@@ -19,10 +21,6 @@ constexpr int kOrphan = -2;
 constexpr int kNoParent = -3;
 
 constexpr IbfsMaxFlow::Capacity kInf = std::numeric_limits<IbfsMaxFlow::Capacity>::infinity();
-
-bool badCapacity(IbfsMaxFlow::Capacity c) {
-  return std::isnan(c) || c < 0;
-}
 
 inline int treeIndex(std::uint8_t tree) {
   return tree - 1;
@@ -56,30 +54,17 @@ void IbfsMaxFlow::reserveEdges(std::size_t num_edges) {
 }
 
 void IbfsMaxFlow::checkNode(int node) const {
-  if (node < 0 || node >= num_nodes_) {
-    throw std::invalid_argument("IbfsMaxFlow: node out of range");
-  }
+  max_flow_checks::checkNode("IbfsMaxFlow", node, num_nodes_);
 }
 
 void IbfsMaxFlow::addEdge(int i, int j, Capacity cap_ij, Capacity cap_ji) {
-  checkNode(i);
-  checkNode(j);
-  if (i == j) throw std::invalid_argument("IbfsMaxFlow::addEdge: self loop");
-  if (badCapacity(cap_ij) || badCapacity(cap_ji)) {
-    throw std::invalid_argument("IbfsMaxFlow::addEdge: negative or NaN capacity");
-  }
-  if (edges_.size() >= static_cast<std::size_t>(std::numeric_limits<int>::max() / 2)) {
-    throw std::length_error("IbfsMaxFlow::addEdge: too many edges");
-  }
+  max_flow_checks::checkEdge("IbfsMaxFlow", i, j, cap_ij, cap_ji, num_nodes_, edges_.size());
   edges_.push_back({i, j, cap_ij, cap_ji});
   csr_valid_ = false;
 }
 
 void IbfsMaxFlow::setTerminalCapacities(int node, Capacity from_source, Capacity to_sink) {
-  checkNode(node);
-  if (badCapacity(from_source) || badCapacity(to_sink)) {
-    throw std::invalid_argument("IbfsMaxFlow::setTerminalCapacities: negative or NaN capacity");
-  }
+  max_flow_checks::checkTerminals("IbfsMaxFlow", node, from_source, to_sink, num_nodes_);
   source_cap_[node] = from_source;
   sink_cap_[node] = to_sink;
 }
@@ -132,25 +117,7 @@ void IbfsMaxFlow::buildCsr() {
 }
 
 IbfsMaxFlow::Capacity IbfsMaxFlow::finiteSubstituteForInfinity() const {
-  // Any cut's finite part is <= sum < M/2, so with M per infinite term the minimum cut first
-  // minimises the number of infinite terms, then the finite cost.
-  Capacity sum = 0;
-  double num_infinite = 0;
-  auto add = [&](Capacity c) {
-    if (std::isinf(c)) {
-      num_infinite += 1;
-    } else {
-      sum += c;
-    }
-  };
-  for (int v = 0; v < num_nodes_; ++v) {
-    add(source_cap_[v]);
-    add(sink_cap_[v]);
-  }
-  for (Capacity c : arc_cap_) add(c);
-  const Capacity limit = std::numeric_limits<Capacity>::max() / (4 * (num_infinite + 1));
-  const Capacity m = 2 * sum + 1;
-  return m <= limit ? m : limit;
+  return max_flow_checks::finiteSubstituteForInfinity(source_cap_, sink_cap_, arc_cap_);
 }
 
 bool IbfsMaxFlow::initFromScratch(Capacity infinity_substitute) {
@@ -195,15 +162,7 @@ bool IbfsMaxFlow::initFromScratch(Capacity infinity_substitute) {
 }
 
 void IbfsMaxFlow::setWarmStart(std::vector<int> order, std::vector<int> downhill) {
-  if (!order.empty() && downhill.size() != static_cast<std::size_t>(num_nodes_)) {
-    throw std::invalid_argument("IbfsMaxFlow::setWarmStart: downhill needs one entry per node");
-  }
-  for (int v : order) checkNode(v);
-  for (int d : downhill) {
-    if (d >= num_nodes_ || d < -1) {
-      throw std::invalid_argument("IbfsMaxFlow::setWarmStart: bad target");
-    }
-  }
+  max_flow_checks::checkWarmStart("IbfsMaxFlow", order, downhill, num_nodes_);
   warm_order_ = std::move(order);
   warm_downhill_ = std::move(downhill);
 }

@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "max_flow_checks.h"
+
 namespace grabcut3d {
 
 namespace {
@@ -23,10 +25,6 @@ constexpr int kQueueEnd = -1;
 constexpr int kNotQueued = -2;
 
 constexpr MaxFlow::Capacity kInf = std::numeric_limits<MaxFlow::Capacity>::infinity();
-
-bool badCapacity(MaxFlow::Capacity c) {
-  return std::isnan(c) || c < 0;
-}
 
 }  // namespace
 
@@ -60,30 +58,18 @@ void MaxFlow::reserveEdges(std::size_t num_edges) {
 }
 
 void MaxFlow::checkNode(int node) const {
-  if (node < 0 || node >= num_nodes_) throw std::invalid_argument("MaxFlow: node out of range");
+  max_flow_checks::checkNode("MaxFlow", node, num_nodes_);
 }
 
 void MaxFlow::addEdge(int i, int j, Capacity cap_ij, Capacity cap_ji) {
-  checkNode(i);
-  checkNode(j);
-  if (i == j) throw std::invalid_argument("MaxFlow::addEdge: self loop");
-  if (badCapacity(cap_ij) || badCapacity(cap_ji)) {
-    throw std::invalid_argument("MaxFlow::addEdge: negative or NaN capacity");
-  }
-  // Arc indices are int; two arcs per edge.
-  if (edges_.size() >= static_cast<std::size_t>(std::numeric_limits<int>::max() / 2)) {
-    throw std::length_error("MaxFlow::addEdge: too many edges");
-  }
+  max_flow_checks::checkEdge("MaxFlow", i, j, cap_ij, cap_ji, num_nodes_, edges_.size());
   edges_.push_back({i, j, cap_ij, cap_ji});
   csr_valid_ = false;
   state_valid_ = false;
 }
 
 void MaxFlow::setTerminalCapacities(int node, Capacity from_source, Capacity to_sink) {
-  checkNode(node);
-  if (badCapacity(from_source) || badCapacity(to_sink)) {
-    throw std::invalid_argument("MaxFlow::setTerminalCapacities: negative or NaN capacity");
-  }
+  max_flow_checks::checkTerminals("MaxFlow", node, from_source, to_sink, num_nodes_);
   if (source_cap_[node] == from_source && sink_cap_[node] == to_sink) return;
   source_cap_[node] = from_source;
   sink_cap_[node] = to_sink;
@@ -168,26 +154,7 @@ void MaxFlow::buildCsr() {
 }
 
 MaxFlow::Capacity MaxFlow::finiteSubstituteForInfinity() const {
-  // Any cut's finite part is <= sum < M/2, so with M per infinite term the minimum cut first
-  // minimises the number of infinite terms, then the finite cost.
-  Capacity sum = 0;
-  double num_infinite = 0;
-  auto add = [&](Capacity c) {
-    if (std::isinf(c)) {
-      num_infinite += 1;
-    } else {
-      sum += c;
-    }
-  };
-  for (int v = 0; v < num_nodes_; ++v) {
-    add(source_cap_[v]);
-    add(sink_cap_[v]);
-  }
-  for (Capacity c : arc_cap_) add(c);
-  // Keep every flow and residual (at most the sum of all capacities) finite.
-  const Capacity limit = std::numeric_limits<Capacity>::max() / (4 * (num_infinite + 1));
-  const Capacity m = 2 * sum + 1;
-  return m <= limit ? m : limit;
+  return max_flow_checks::finiteSubstituteForInfinity(source_cap_, sink_cap_, arc_cap_);
 }
 
 bool MaxFlow::initFromScratch(Capacity infinity_substitute) {
@@ -226,13 +193,7 @@ bool MaxFlow::initFromScratch(Capacity infinity_substitute) {
 }
 
 void MaxFlow::setWarmStart(std::vector<int> order, std::vector<int> downhill) {
-  if (!order.empty() && downhill.size() != static_cast<std::size_t>(num_nodes_)) {
-    throw std::invalid_argument("MaxFlow::setWarmStart: downhill needs one entry per node");
-  }
-  for (int v : order) checkNode(v);
-  for (int d : downhill) {
-    if (d >= num_nodes_ || d < -1) throw std::invalid_argument("MaxFlow::setWarmStart: bad target");
-  }
+  max_flow_checks::checkWarmStart("MaxFlow", order, downhill, num_nodes_);
   warm_order_ = std::move(order);
   warm_downhill_ = std::move(downhill);
 }
