@@ -89,22 +89,36 @@ TEST(Segmentation, RefinementStopsWhenLabelsSettleOrAtTheCap) {
   }
 }
 
-TEST(Segmentation, CutFollowsTheConcaveCrease) {
-  // A floor with a raised block: faces of the block are the object, the floor inside the box
-  // is not. Built as a grid whose central 4 x 4 squares are lifted into a plateau.
+// A floor with a raised block, built as a 16 x 16 grid whose central 4 x 4 squares are lifted
+// into a plateau, and the box around it: the faces with centroids in x, y 3..13.
+struct PlateauScene {
+  std::shared_ptr<SurfaceGraph> graph;
+  std::vector<std::uint8_t> box;
+};
+
+PlateauScene plateauScene() {
   MeshArrays mesh = testing::grid(16, 16);
   for (auto& p : mesh.points) {
     if (p.x() >= 6 && p.x() <= 10 && p.y() >= 6 && p.y() <= 10) p.z() = 3.0f;
   }
-  auto graph = std::make_shared<SurfaceGraph>(buildFaceGraph(mesh));
-  std::vector<std::uint8_t> box(graph->numNodes(), 0), truth(graph->numNodes(), 0);
-  for (std::int32_t f = 0; f < graph->numNodes(); ++f) {
-    const Eigen::Vector3d& c = graph->positions[f];
-    box[f] = c.x() > 3 && c.x() < 13 && c.y() > 3 && c.y() < 13;
-    truth[f] = c.z() > 0.5;  // the plateau and its walls, up to the concave crease
+  PlateauScene scene{std::make_shared<SurfaceGraph>(buildFaceGraph(mesh)), {}};
+  scene.box.assign(scene.graph->numNodes(), 0);
+  for (std::int32_t f = 0; f < scene.graph->numNodes(); ++f) {
+    const Eigen::Vector3d& c = scene.graph->positions[f];
+    scene.box[f] = c.x() > 3 && c.x() < 13 && c.y() > 3 && c.y() < 13;
   }
+  return scene;
+}
+
+TEST(Segmentation, CutFollowsTheConcaveCrease) {
+  // The faces of the block are the object, the floor inside the box is not.
+  const PlateauScene scene = plateauScene();
+  const auto& graph = scene.graph;
+  std::vector<std::uint8_t> truth(graph->numNodes(), 0);
+  for (std::int32_t f = 0; f < graph->numNodes(); ++f)
+    truth[f] = graph->positions[f].z() > 0.5;  // the plateau and its walls, up to the crease
   const SegmentationResult result =
-      GrabCutSolver(graph, Parameters{}).segment(Prompt::ofForeground(box));
+      GrabCutSolver(graph, Parameters{}).segment(Prompt::ofForeground(scene.box));
   EXPECT_TRUE(result.converged);
   EXPECT_EQ(result.labels, truth);
 }
@@ -211,15 +225,9 @@ TEST(Segmentation, GammaScalesWithTheSquareRootOfTheFacesInTheBox) {
   energy.gamma_reference_faces = 0.0;  // the paper's: one gamma for every box
   EXPECT_EQ(effectiveGamma(energy, 5000), energy.gamma);
   // The solver cuts with it and says so: the same energy as the fixed gamma it comes to.
-  MeshArrays mesh = testing::grid(16, 16);
-  for (auto& p : mesh.points)
-    if (p.x() >= 6 && p.x() <= 10 && p.y() >= 6 && p.y() <= 10) p.z() = 3.0f;
-  auto graph = std::make_shared<SurfaceGraph>(buildFaceGraph(mesh));
-  std::vector<std::uint8_t> box(graph->numNodes(), 0);
-  for (std::int32_t f = 0; f < graph->numNodes(); ++f) {
-    const Eigen::Vector3d& c = graph->positions[f];
-    box[f] = c.x() > 3 && c.x() < 13 && c.y() > 3 && c.y() < 13;
-  }
+  const PlateauScene scene = plateauScene();
+  const auto& graph = scene.graph;
+  const std::vector<std::uint8_t>& box = scene.box;
   Parameters scaled;
   scaled.energy.gamma_reference_faces = 1000.0;
   const SegmentationResult by_size =

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "grabcut3d/algorithm/error.h"
 
@@ -139,13 +140,14 @@ double boxSizeAtDepth(const BoxPrompt& box, double depth) {
 namespace {
 
 // The candidates a box's depth buffer places farther than `reach` box sizes behind the median
-// depth of the surface it sees and, when `hidden_thickness` is finite, also more than that
-// behind the surface of every cell around theirs: each is cleared in `kept`. Hidden needs the
+// depth of the surface it sees and, with a `hidden_thickness`, also more than that behind the
+// surface of every cell around theirs: each is cleared in `kept`. Hidden needs the
 // cells around because a cell on a silhouette holds both sides of it (in a depth frame seen
 // from its own sensor, the single cell hid the far side of every edge).
 void limitDepth(const std::vector<Eigen::Vector3d>& points,
                 const std::vector<std::uint8_t>& candidates, const BoxPrompt& box, double reach,
-                double hidden_thickness, double points_per_cell, std::vector<std::uint8_t>& kept) {
+                std::optional<double> hidden_thickness, double points_per_cell,
+                std::vector<std::uint8_t>& kept) {
   const DepthBuffer buffer = depthBuffer(points, candidates, box, points_per_cell);
   if (buffer.in_box == 0) return;
   std::vector<double> seen;  // the depths of the surface the box's camera sees
@@ -155,11 +157,11 @@ void limitDepth(const std::vector<Eigen::Vector3d>& points,
       seen.push_back(buffer.depth[i]);
   const double seen_depth = median(std::move(seen));
   const double far = seen_depth + reach * boxSizeAtDepth(box, seen_depth);
-  const bool hidden_only = std::isfinite(hidden_thickness);
-  const std::vector<double> covered = hidden_only ? buffer.coveredAround() : buffer.nearest;
+  const std::vector<double> covered =
+      hidden_thickness ? buffer.coveredAround() : std::vector<double>();
   for (std::size_t i = 0; i < points.size(); ++i)
     if (kept[i] && std::isfinite(buffer.depth[i]) && buffer.depth[i] > far &&
-        (!hidden_only || buffer.depth[i] > covered[i] + hidden_thickness))
+        (!hidden_thickness || buffer.depth[i] > covered[i] + *hidden_thickness))
       kept[i] = 0;
 }
 
@@ -173,8 +175,7 @@ std::vector<std::uint8_t> withinDepthReach(const std::vector<Eigen::Vector3d>& p
   if (!(reach > 0.0)) throw Error("visibility: the depth reach must be > 0");
   std::vector<std::uint8_t> kept = candidates;
   for (const BoxPrompt& box : boxes)
-    limitDepth(points, candidates, box, reach, -std::numeric_limits<double>::infinity(),
-               points_per_cell, kept);
+    limitDepth(points, candidates, box, reach, std::nullopt, points_per_cell, kept);
   return kept;
 }
 

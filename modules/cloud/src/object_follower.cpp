@@ -98,8 +98,10 @@ const FollowStep& ObjectFollower::next(const OrganizedFrameSegmenter::FrameView&
   if (object_points_.empty()) {
     step.cut = segmenter_.segment(frame, step.box, {});
     ++frames_;
-    if (std::find(step.cut.mask.begin(), step.cut.mask.end(), 1) != step.cut.mask.end())
+    if (std::find(step.cut.mask.begin(), step.cut.mask.end(), 1) != step.cut.mask.end()) {
       remember(frame, camera);
+      segmenter_.setParameters(followed_parameters_);  // the later boxes are the follower's
+    }
     return step;
   }
 
@@ -138,9 +140,6 @@ const FollowStep& ObjectFollower::next(const OrganizedFrameSegmenter::FrameView&
         seeds_[i] = evidence_->inner.near(frame.point(i));
       }
     }
-    const Parameters::Frustum& frustum = segmenter_.getParameters().frustum;
-    if (frustum.depth_reach != 0.0 || frustum.hidden_reach != 0.0)
-      segmenter_.setParameters(followed_parameters_);
     step.cut = segmenter_.segment(frame, step.box, gate_, seeds_);
     std::size_t object = 0, kept = 0;
     for (std::size_t i = 0; i < n; ++i) {
